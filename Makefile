@@ -1,0 +1,37 @@
+# Thin wrapper around CMake/CTest. Everything real lives in CMakeLists.txt.
+BUILD_DIR ?= build
+JOBS ?= 2
+PACKAGES := $(shell grep -v '^\#' deploy/debian-build-packages.txt)
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+# Size of the bound-validity sweep that ctest runs (random receiver/emitter pairs).
+LUXBOUND_SWEEP_PAIRS ?= 100000
+
+.PHONY: deps configure build test bench clean
+
+# Installs only what is missing, so a second run does nothing.
+deps:
+	@missing=$$(for p in $(PACKAGES); do \
+	  dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q 'install ok installed' || echo $$p; \
+	done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing: $$missing"; \
+	  $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing; \
+	else echo "deps: all packages present"; fi
+
+configure:
+	cmake -S . -B $(BUILD_DIR) -G Ninja
+
+build: configure
+	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+test: deps build
+	cd $(BUILD_DIR) && LUXBOUND_SWEEP_PAIRS=$(LUXBOUND_SWEEP_PAIRS) \
+	  ctest --output-on-failure -j $(JOBS)
+
+bench: deps build
+	$(BUILD_DIR)/bin/luxbound-bench-formfactor --benchmark_min_time=0.2
+	$(BUILD_DIR)/bin/luxbound-bench-bounds
+
+clean:
+	rm -rf $(BUILD_DIR)

@@ -1,0 +1,10 @@
+# The radiosity engine: a plain C++ library, no gRPC or protobuf (ARCHITECTURE.md).
+add_library(luxbound_engine
+  src/math/polygon.cpp
+  src/formfactor/point_form_factor.cpp
+  src/formfactor/tangent_frame.cpp
+)
+target_include_directories(luxbound_engine PUBLIC include PRIVATE .)
+target_link_libraries(luxbound_engine
+  PUBLIC absl::status absl::statusor absl::strings absl::str_format
+  PRIVATE luxbound_flags)
