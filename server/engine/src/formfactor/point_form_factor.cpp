@@ -13,6 +13,7 @@
 
 #include "luxbound/form_factor.h"
 #include "src/formfactor/edge_moments.h"
+#include "src/math/polygon_clip.h"
 
 namespace luxbound {
 namespace {
@@ -66,25 +67,14 @@ PointFormFactorT<T> point_form_factor(const Vec3T<T>& x, const Vec3T<T>& n,
   }
 
   // Horizon clip, in coordinates relative to x (cancellation-free for far-off origins).
+  std::array<Vec3T<T>, kMaxPolygonVertices> rel;
   std::array<Vec3T<T>, kMaxPolygonVertices + 1> r;
-  std::array<T, kMaxPolygonVertices> hv;
-  for (size_t i = 0; i < m; ++i) hv[i] = dot(n, emitter[i] - x);
-  size_t k = 0;
-  int clip_edge = -1;  // index in r of the edge that lies on the receiver's plane
-  for (size_t i = 0; i < m; ++i) {
-    const size_t j = (i + 1) % m;
-    const bool in_i = hv[i] > 0, in_j = hv[j] > 0;
-    if (in_i) r[k++] = emitter[i] - x;
-    if (in_i != in_j) {
-      const T t = hv[i] / (hv[i] - hv[j]);
-      const Vec3T<T> ri = emitter[i] - x, rj = emitter[j] - x;
-      if (in_i) clip_edge = static_cast<int>(k);  // leaving: the next edge runs on the plane
-      r[k++] = ri + (rj - ri) * t;
-    }
-    if (hv[i] < 0) out.horizon_clipped = true;
-  }
+  for (size_t i = 0; i < m; ++i) rel[i] = emitter[i] - x;
+  const ClipResult clip = clip_to_half_space<T>(std::span(rel.data(), m), n, T(0), r);
+  const size_t k = clip.size;
   if (k < 3) return out;  // nothing of the emitter is in front of the receiver
-  if (!out.horizon_clipped) clip_edge = -1;
+  out.horizon_clipped = clip.cut;
+  const int clip_edge = clip.clip_edge;
 
   const bool grad = what != Derivatives::kNone;
   const bool hess = what == Derivatives::kHessian;

@@ -1,0 +1,61 @@
+// Bounds on the point-to-polygon form factor over a whole receiver element, for an unoccluded
+// emitter (MATH.md section 2; paper sections 3-4).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string_view>
+
+#include "absl/status/statusor.h"
+#include "luxbound/polygon.h"
+#include "luxbound/vec3.h"
+
+namespace luxbound {
+
+enum class BoundMethod {
+  kExhaustive,  // the paper's algorithm: U1, U2 and C1 (conjectures), geometric fallback
+  kLinear,      // exhaustive plus secant/tangent linear bounds where F is concave (4.3.2)
+  kCertified,   // no conjecture: geometric upper bound (Anderson), kernel lower bound
+  kSimple,      // the paper's "simpler algorithm": U1, U2, gradient, geometric upper only
+  kLischinski,  // sampled min/max at the vertices and centre: a known-unreliable baseline
+};
+std::string_view to_string(BoundMethod m);
+std::optional<BoundMethod> parse_bound_method(std::string_view name);
+
+// What decided the bound (for the upper bound; the lower is at the vertices except in the
+// certified, fallback and sampled paths).
+enum class BoundPath {
+  kNotFacing,         // emitter wholly behind the receiver plane or receiver behind emitter
+  kVertexMax,         // U2: the gradients show the maximum is at a vertex
+  kConcavityLp,       // C1: every vertex Hessian negative definite; tangent-plane LP
+  kGeometric,         // enclosing symmetric emitter (paper 4.2.5.2, MATH.md 2d)
+  kKernel,            // bound of the kernel by extreme cosines and distances only
+  kSingularFallback,  // singular or straddling: the always-valid bounds of MATH.md 2e
+  kSampled,           // Lischinski's sampling: not a bound
+};
+std::string_view to_string(BoundPath p);
+
+struct FormFactorBounds {
+  double min = 0, max = 1;  // F(p) in [min, max] for every p of the receiver
+  BoundPath path = BoundPath::kSingularFallback;
+  bool guaranteed = true;  // false only for the sampled baseline
+  // Linear bounds (method kLinear, where F is concave): S(p) <= F(p) <= S(p) + linear_error,
+  // S the piecewise-linear interpolant of `vertex_F` over the triangulation that splits a
+  // quad along diagonal (0,2) if `diagonal` is 0, along (1,3) if 1.
+  std::optional<double> linear_error;
+  std::array<double, 4> vertex_F{};
+  int diagonal = 0;
+
+  // Pointwise bounds at a point p of the receiver (constant ones when no linear bound).
+  double lower_at(const ConvexPolygon& receiver, const Vec3& p) const;
+  double upper_at(const ConvexPolygon& receiver, const Vec3& p) const;
+};
+
+// Receiver: a convex polygon with 3 or 4 vertices; its front is its right-hand normal side.
+// Emitter: any convex polygon (one-sided, emitting along its normal). Errors are
+// INVALID_ARGUMENT for a receiver that is not a triangle or a quad.
+absl::StatusOr<FormFactorBounds> form_factor_bounds(const ConvexPolygon& receiver,
+                                                    const ConvexPolygon& emitter,
+                                                    BoundMethod method);
+
+}  // namespace luxbound

@@ -1,0 +1,43 @@
+// Clipping a convex polygon to the open half-space {y : dot(n, y) > offset} (one
+// Sutherland-Hodgman pass), shared by the kernel's horizon clip and the bounds.
+#pragma once
+
+#include <cstddef>
+#include <span>
+
+#include "luxbound/vec3.h"
+
+namespace luxbound {
+
+struct ClipResult {
+  size_t size = 0;      // vertices written to the output
+  int clip_edge = -1;   // output edge (i, i+1) lying on the clipping plane, if a cut happened
+  bool cut = false;     // some input vertex was strictly outside
+};
+
+// `out` must hold in.size() + 1 vertices. Vertices on the plane count as outside, so the
+// result never has a vertex strictly behind it; a polygon merely touching it is "not cut".
+template <class T>
+ClipResult clip_to_half_space(std::span<const Vec3T<T>> in, const Vec3T<T>& n, T offset,
+                              std::span<Vec3T<T>> out) {
+  ClipResult res;
+  const size_t m = in.size();
+  auto height = [&](size_t i) { return dot(n, in[i]) - offset; };
+  T hi = height(0);
+  for (size_t i = 0; i < m; ++i) {
+    const size_t j = (i + 1) % m;
+    const T hj = height(j);
+    const bool in_i = hi > 0, in_j = hj > 0;
+    if (in_i) out[res.size++] = in[i];
+    if (in_i != in_j) {
+      if (in_i) res.clip_edge = static_cast<int>(res.size);  // leaving: next edge on the plane
+      out[res.size++] = in[i] + (in[j] - in[i]) * (hi / (hi - hj));
+    }
+    if (hi < 0) res.cut = true;
+    hi = hj;
+  }
+  if (!res.cut) res.clip_edge = -1;
+  return res;
+}
+
+}  // namespace luxbound

@@ -1,0 +1,1 @@
+# luxbound-ff end-to-end tests (owned by the CLI work)
