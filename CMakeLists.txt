@@ -24,4 +24,7 @@ enable_testing()
 
 add_subdirectory(server)
 add_subdirectory(tests)
-add_subdirectory(bench)
+option(LUXBOUND_BENCH "Build the Google Benchmark programs" ON)
+if(LUXBOUND_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -3,6 +3,12 @@ add_library(luxbound_engine
   src/math/polygon.cpp
   src/formfactor/point_form_factor.cpp
   src/formfactor/tangent_frame.cpp
+  src/math/convex2d.cpp
+  src/math/polygon_distance.cpp
+  src/bounds/tangent_lp.cpp
+  src/bounds/kernel_bound.cpp
+  src/bounds/geometric_bound.cpp
+  src/bounds/form_factor_bounds.cpp
 )
 target_include_directories(luxbound_engine PUBLIC include PRIVATE .)
 target_link_libraries(luxbound_engine

@@ -49,6 +49,10 @@ struct FormFactorBounds {
   // Pointwise bounds at a point p of the receiver (constant ones when no linear bound).
   double lower_at(const ConvexPolygon& receiver, const Vec3& p) const;
   double upper_at(const ConvexPolygon& receiver, const Vec3& p) const;
+
+ private:
+  // S(p), or nullopt for a point outside the receiver.
+  std::optional<double> secant_at(const ConvexPolygon& receiver, const Vec3& p) const;
 };
 
 // Receiver: a convex polygon with 3 or 4 vertices; its front is its right-hand normal side.

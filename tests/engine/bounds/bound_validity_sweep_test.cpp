@@ -1,0 +1,136 @@
+// Bound validity: every method's [min, max] (and linear bounds) against F sampled densely on
+// the receiver (vertices, 33 points per edge, a 33x33 interior grid), over random pairs.
+// LUXBOUND_SWEEP_PAIRS sets the number of pairs (make test runs 10^5).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+
+#include "luxbound/form_factor.h"
+#include "luxbound/form_factor_bounds.h"
+#include "support/random_pairs.h"
+
+namespace luxbound {
+namespace {
+
+using testing::PairCase;
+using testing::RandomGeometry;
+
+int sweep_size() {
+  const char* env = std::getenv("LUXBOUND_SWEEP_PAIRS");
+  return env ? std::max(1, std::atoi(env)) : 20000;
+}
+
+// Dense sample of a triangle or quad: vertices, edges, and a 33x33 parameter grid.
+std::vector<Vec3> dense_samples(const std::vector<Vec3>& r) {
+  constexpr int kGrid = 33;
+  std::vector<Vec3> pts(r.begin(), r.end());
+  for (size_t i = 0; i < r.size(); ++i) {
+    for (int k = 1; k < kGrid; ++k) pts.push_back(r[i] + (r[(i + 1) % r.size()] - r[i]) * (k / 33.0));
+  }
+  for (int a = 1; a < kGrid; ++a) {
+    for (int b = 1; b < kGrid; ++b) {
+      const double s = a / 33.0, t = b / 33.0;
+      if (r.size() == 4) {  // bilinear: stays inside a convex quad
+        const Vec3 p = r[0] * ((1 - s) * (1 - t)) + r[1] * (s * (1 - t)) + r[2] * (s * t) +
+                       r[3] * ((1 - s) * t);
+        pts.push_back(p);
+      } else if (s + t < 1) {
+        pts.push_back(r[0] * (1 - s - t) + r[1] * s + r[2] * t);
+      }
+    }
+  }
+  return pts;
+}
+
+std::string describe(const PairCase& c) {
+  std::string s = c.kind + " receiver=[";
+  char buf[96];
+  for (const Vec3& v : c.receiver) {
+    std::snprintf(buf, sizeof buf, "[%.17g,%.17g,%.17g],", v.x, v.y, v.z);
+    s += buf;
+  }
+  s += "] emitter=[";
+  for (const Vec3& v : c.emitter) {
+    std::snprintf(buf, sizeof buf, "[%.17g,%.17g,%.17g],", v.x, v.y, v.z);
+    s += buf;
+  }
+  return s + "]";
+}
+
+TEST(BoundValiditySweep, NoGuaranteedMethodIsViolated) {
+  const int pairs = sweep_size();
+  constexpr BoundMethod kMethods[] = {BoundMethod::kExhaustive, BoundMethod::kLinear,
+                                      BoundMethod::kCertified, BoundMethod::kSimple,
+                                      BoundMethod::kLischinski};
+  std::map<BoundMethod, int> violated;
+  std::map<std::string, int> lischinski_by_kind, pairs_by_kind;
+  std::map<std::pair<BoundMethod, BoundPath>, int> paths;
+  int lischinski_over_1pct = 0;
+  RandomGeometry rg(1998);
+  int tested = 0;
+  for (int i = 0; i < pairs; ++i) {
+    const PairCase c = testing::random_pair(rg, i);
+    auto receiver = make_convex_polygon(c.receiver, "receiver");
+    auto emitter = make_convex_polygon(c.emitter, "emitter");
+    if (!receiver.ok() || !emitter.ok()) continue;
+    ++tested;
+    ++pairs_by_kind[c.kind];
+    std::map<BoundMethod, FormFactorBounds> bounds;
+    for (BoundMethod m : kMethods) {
+      auto b = form_factor_bounds(*receiver, *emitter, m);
+      ASSERT_TRUE(b.ok()) << b.status();
+      ASSERT_TRUE(std::isfinite(b->min) && std::isfinite(b->max) && b->min <= b->max)
+          << to_string(m) << " " << describe(c);
+      bounds[m] = *b;
+      ++paths[{m, b->path}];
+    }
+    bool lischinski_far = false;
+    std::map<BoundMethod, bool> bad;
+    for (const Vec3& p : dense_samples(receiver->vertices)) {
+      const PointFormFactor f = point_form_factor(p, receiver->normal, *emitter, Derivatives::kNone);
+      if (f.singular) continue;  // F is discontinuous where the receiver touches the emitter
+      for (BoundMethod m : kMethods) {
+        const FormFactorBounds& b = bounds[m];
+        const double lo = b.lower_at(*receiver, p), hi = b.upper_at(*receiver, p);
+        if (f.F + f.abs_error < lo || f.F - f.abs_error > hi) {
+          if (!bad[m] && m != BoundMethod::kLischinski) {
+            ADD_FAILURE() << to_string(m) << " violated (path " << to_string(b.path) << "): F="
+                          << f.F << " not in [" << lo << ", " << hi << "] " << describe(c);
+          }
+          bad[m] = true;
+          if (m == BoundMethod::kLischinski && f.F > hi * 1.01) lischinski_far = true;
+        }
+      }
+    }
+    for (auto [m, v] : bad) violated[m] += v;
+    if (bad[BoundMethod::kLischinski]) ++lischinski_by_kind[c.kind];
+    lischinski_over_1pct += lischinski_far;
+  }
+  std::printf("bound validity sweep: %d pairs tested\n", tested);
+  for (BoundMethod m : kMethods) {
+    std::printf("  %-11s violated on %d pairs (%.2f%%)\n", std::string(to_string(m)).c_str(),
+                violated[m], 100.0 * violated[m] / tested);
+  }
+  std::printf("  lischinski  misses the maximum by more than 1%% on %d pairs (%.2f%%)\n",
+              lischinski_over_1pct, 100.0 * lischinski_over_1pct / tested);
+  for (auto [key, n] : paths) {
+    std::printf("  path %-11s %-18s %6.2f%%\n", std::string(to_string(key.first)).c_str(),
+                std::string(to_string(key.second)).c_str(), 100.0 * n / tested);
+  }
+  for (auto [kind, n] : pairs_by_kind) {
+    std::printf("  lischinski on %-14s %5d of %5d pairs violated\n", kind.c_str(),
+                lischinski_by_kind[kind], n);
+  }
+  EXPECT_GE(tested, pairs * 9 / 10);
+  EXPECT_EQ(violated[BoundMethod::kCertified], 0);
+  EXPECT_EQ(violated[BoundMethod::kExhaustive], 0);
+  EXPECT_EQ(violated[BoundMethod::kLinear], 0);
+  EXPECT_EQ(violated[BoundMethod::kSimple], 0);
+  // The sampled baseline is not a bound; the sweep must be able to show it.
+  EXPECT_GT(violated[BoundMethod::kLischinski], 0);
+}
+
+}  // namespace
+}  // namespace luxbound

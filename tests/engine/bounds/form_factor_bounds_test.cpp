@@ -1,0 +1,153 @@
+#include "luxbound/form_factor_bounds.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "luxbound/form_factor.h"
+
+namespace luxbound {
+namespace {
+
+ConvexPolygon polygon(const std::vector<Vec3>& v) {
+  auto p = make_convex_polygon(v);
+  EXPECT_TRUE(p.ok()) << p.status();
+  return *p;
+}
+
+constexpr BoundMethod kAll[] = {BoundMethod::kExhaustive, BoundMethod::kLinear,
+                                BoundMethod::kCertified, BoundMethod::kSimple,
+                                BoundMethod::kLischinski};
+
+FormFactorBounds bounds(const ConvexPolygon& r, const ConvexPolygon& e, BoundMethod m) {
+  auto b = form_factor_bounds(r, e, m);
+  EXPECT_TRUE(b.ok()) << b.status();
+  return *b;
+}
+
+// min/max of F over a 41x41 grid of the receiver (a parallelogram r0, r1, r3).
+std::pair<double, double> sampled_range(const ConvexPolygon& r, const ConvexPolygon& e) {
+  double lo = 1, hi = 0;
+  for (int i = 0; i <= 40; ++i) {
+    for (int j = 0; j <= 40; ++j) {
+      const Vec3 p = r.vertices[0] + (r.vertices[1] - r.vertices[0]) * (i / 40.0) +
+                     (r.vertices[3] - r.vertices[0]) * (j / 40.0);
+      const double f = point_form_factor(p, r.normal, e, Derivatives::kNone).F;
+      lo = std::min(lo, f);
+      hi = std::max(hi, f);
+    }
+  }
+  return {lo, hi};
+}
+
+const std::vector<Vec3> kCeiling{{-1, -1, 1}, {-1, 1, 1}, {1, 1, 1}, {1, -1, 1}};  // faces -z
+
+ConvexPolygon floor_square(double x0, double y0, double s) {
+  return polygon({{x0, y0, 0}, {x0 + s, y0, 0}, {x0 + s, y0 + s, 0}, {x0, y0 + s, 0}});
+}
+
+TEST(FormFactorBounds, MethodNamesRoundTrip) {
+  for (BoundMethod m : kAll) EXPECT_EQ(parse_bound_method(to_string(m)), m);
+  EXPECT_EQ(parse_bound_method("Exhaustive"), std::nullopt);
+}
+
+TEST(FormFactorBounds, ConcaveRegionUnderTheCentreUsesTheLp) {
+  const ConvexPolygon e = polygon(kCeiling);
+  const ConvexPolygon r = floor_square(-0.2, -0.1, 0.3);
+  const auto [lo, hi] = sampled_range(r, e);
+  for (BoundMethod m : {BoundMethod::kExhaustive, BoundMethod::kLinear}) {
+    const FormFactorBounds b = bounds(r, e, m);
+    EXPECT_EQ(b.path, BoundPath::kConcavityLp) << to_string(m);
+    EXPECT_LE(b.min, lo);
+    EXPECT_GE(b.max, hi);
+    EXPECT_LT(b.max - hi, 0.02 * hi) << "the tangent planes should be tight here";
+  }
+  const FormFactorBounds lin = bounds(r, e, BoundMethod::kLinear);
+  ASSERT_TRUE(lin.linear_error.has_value());
+  EXPECT_LT(*lin.linear_error, lin.max - lin.min) << "linear bounds are the tighter ones";
+  // The simple method has no concavity test and must go geometric.
+  EXPECT_EQ(bounds(r, e, BoundMethod::kSimple).path, BoundPath::kGeometric);
+}
+
+TEST(FormFactorBounds, FarReceiverHasItsMaximumAtAVertex) {
+  const ConvexPolygon e = polygon(kCeiling);
+  const ConvexPolygon r = floor_square(3, 3, 0.2);
+  const auto [lo, hi] = sampled_range(r, e);
+  const FormFactorBounds b = bounds(r, e, BoundMethod::kExhaustive);
+  EXPECT_EQ(b.path, BoundPath::kVertexMax);
+  EXPECT_NEAR(b.max, hi, 1e-12);
+  EXPECT_NEAR(b.min, lo, 1e-12);
+}
+
+TEST(FormFactorBounds, CertifiedContainsTheSampledRange) {
+  const ConvexPolygon e = polygon(kCeiling);
+  for (const ConvexPolygon& r : {floor_square(-0.2, -0.1, 0.3), floor_square(0.8, 0.8, 0.5),
+                                 floor_square(-3, 0, 1)}) {
+    const auto [lo, hi] = sampled_range(r, e);
+    const FormFactorBounds b = bounds(r, e, BoundMethod::kCertified);
+    EXPECT_LE(b.min, lo);
+    EXPECT_GE(b.max, hi);
+    EXPECT_GT(b.min, 0) << "the kernel lower bound is positive for facing, separated polygons";
+  }
+}
+
+TEST(FormFactorBounds, SharedEdgeFallsBackToAlwaysValidBounds) {
+  // A wall luminaire on the floor element's edge: the shared edge is singular.
+  const ConvexPolygon wall = polygon({{0, 0, 0}, {0, 1, 0}, {0, 1, 1}, {0, 0, 1}});
+  const ConvexPolygon r = floor_square(0, 0, 0.5);
+  const FormFactorBounds b = bounds(r, wall, BoundMethod::kExhaustive);
+  EXPECT_EQ(b.path, BoundPath::kSingularFallback);
+  EXPECT_EQ(b.min, 0);
+  EXPECT_GE(b.max, 0.5);  // F -> 0.5 at the edge
+  EXPECT_LE(b.max, 1);
+}
+
+TEST(FormFactorBounds, WallBesideAFloorElementUsesTheStripSplit) {
+  // A slanted panel reaches the floor plane but not the element: the projection bound is
+  // undefined for the whole panel, yet the strip split still gives a useful finite bound.
+  const Vec3 u{std::cos(1.2), 0, std::sin(1.2)};
+  const ConvexPolygon wall = polygon({{0, 0, 0}, {0, 1, 0}, Vec3{0, 1, 0} + u * 2, u * 2});
+  const ConvexPolygon r = floor_square(1, 0.2, 0.2);
+  const auto [lo, hi] = sampled_range(r, wall);
+  const FormFactorBounds b = bounds(r, wall, BoundMethod::kCertified);
+  EXPECT_GE(b.max, hi);
+  EXPECT_EQ(b.path, BoundPath::kGeometric);
+  EXPECT_LT(b.max, 0.6) << "a finite bound, not the trivial one (true maximum 0.206)";
+}
+
+TEST(FormFactorBounds, NotFacingIsZero) {
+  const ConvexPolygon e = polygon(kCeiling);
+  const ConvexPolygon above = polygon({{0, 0, 2}, {0.1, 0, 2}, {0.1, 0.1, 2}, {0, 0.1, 2}});
+  const ConvexPolygon facing_down =
+      polygon({{0, 0, 0}, {0, 0.1, 0}, {0.1, 0.1, 0}, {0.1, 0, 0}});
+  for (BoundMethod m : kAll) {
+    EXPECT_EQ(bounds(above, e, m).max, 0) << to_string(m);
+    EXPECT_EQ(bounds(facing_down, e, m).path, BoundPath::kNotFacing) << to_string(m);
+  }
+}
+
+TEST(FormFactorBounds, RejectsReceiversThatAreNotTrianglesOrQuads) {
+  const ConvexPolygon e = polygon(kCeiling);
+  const ConvexPolygon pentagon =
+      polygon({{0, 0, 0}, {1, 0, 0}, {1.5, 0.5, 0}, {1, 1, 0}, {0, 1, 0}});
+  auto b = form_factor_bounds(pentagon, e, BoundMethod::kExhaustive);
+  ASSERT_FALSE(b.ok());
+  EXPECT_THAT(b.status().message(), ::testing::HasSubstr("receiver: has 5 vertices"));
+}
+
+TEST(FormFactorBounds, LischinskiIsNotGuaranteedAndCanMiss) {
+  // A small emitter low over the middle of a large receiver: the peak falls between samples.
+  const ConvexPolygon e = polygon({{0.3, 0.3, 0.05}, {0.3, 0.4, 0.05}, {0.4, 0.4, 0.05},
+                                   {0.4, 0.3, 0.05}});
+  const ConvexPolygon r = floor_square(0, 0, 1);
+  const FormFactorBounds b = bounds(r, e, BoundMethod::kLischinski);
+  EXPECT_FALSE(b.guaranteed);
+  EXPECT_EQ(b.path, BoundPath::kSampled);
+  const auto [lo, hi] = sampled_range(r, e);
+  EXPECT_LT(b.max, hi) << "the sampled maximum misses the peak";
+  EXPECT_GE(bounds(r, e, BoundMethod::kExhaustive).max, hi);
+}
+
+}  // namespace
+}  // namespace luxbound
