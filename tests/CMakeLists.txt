@@ -14,5 +14,6 @@ luxbound_test(polygon_test engine/math/polygon_test.cpp)
 luxbound_test(point_form_factor_test engine/formfactor/point_form_factor_test.cpp)
 luxbound_test(form_factor_bounds_test engine/bounds/form_factor_bounds_test.cpp)
 luxbound_test(bound_validity_sweep_test engine/bounds/bound_validity_sweep_test.cpp)
+luxbound_test(concavity_counterexample_test engine/bounds/concavity_counterexample_test.cpp)
 
 add_subdirectory(tools)

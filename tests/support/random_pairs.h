@@ -1,6 +1,7 @@
 // Random receiver/emitter pairs for the bound-validity sweep and the tightness benchmark:
 // general placements, near contact, shared edges, emitters partly behind the receiver's
-// plane, and parallel emitters, each under a random rigid motion.
+// plane, parallel emitters, small emitters close by, small receivers far away, and emitters
+// piercing the receiver, each under a random rigid motion.
 #pragma once
 
 #include <string>
@@ -16,7 +17,7 @@ struct PairCase {
   std::string kind;
 };
 
-inline constexpr int kPairKinds = 6;
+inline constexpr int kPairKinds = 8;
 
 class RigidMotion {
  public:
@@ -94,6 +95,27 @@ inline PairCase random_pair(RandomGeometry& rg, int index) {
       const Vec3 at = centre + Vec3{rg.uniform(-1, 1), rg.uniform(-1, 1), 0} * size + Vec3{0, 0, h};
       c.emitter = rg.convex_polygon(at, {0, 0, -1}, rg.integer(3, 5),
                                     size * rg.log_uniform(0.05, 5), rg.uniform(0.1, 1));
+      break;
+    }
+    case 6: {  // a receiver small against its distance, as after refinement: concavity matters
+      c.kind = "small_receiver";
+      const double dist = size * rg.log_uniform(2, 100);
+      Vec3 dir = rg.unit_vector();
+      if (dir.z < 0.05) dir.z = 0.05 + rg.uniform(0, 0.95);
+      dir = dir / norm(dir);
+      const Vec3 at = centre + dir * dist;
+      Vec3 n = rg.unit_vector();
+      if (dot(n, centre - at) < 0) n = -n;
+      c.emitter = rg.convex_polygon(at, n, rg.integer(3, 5), dist * rg.log_uniform(0.1, 3),
+                                    rg.uniform(0.1, 1));
+      break;
+    }
+    case 7: {  // an emitter passing through the receiver: F jumps where they meet
+      c.kind = "piercing";
+      const Vec3 at = centre + Vec3{rg.uniform(-0.3, 0.3), rg.uniform(-0.2, 0.2),
+                                    rg.uniform(-0.2, 0.2)} * size;
+      c.emitter = rg.convex_polygon(at, rg.unit_vector(), rg.integer(3, 5),
+                                    size * rg.log_uniform(0.3, 2), rg.uniform(0.3, 1));
       break;
     }
     default: {  // a small emitter close to the receiver, tilted: strongly curved F

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "luxbound/form_factor.h"
@@ -14,6 +15,7 @@
 #include "src/bounds/tangent_lp.h"
 #include "src/math/convex2d.h"
 #include "src/math/polygon_clip.h"
+#include "src/math/polygon_distance.h"
 
 namespace luxbound {
 namespace {
@@ -22,6 +24,8 @@ constexpr double kRelativeMargin = 1e-12;  // outward inflation of every bound (
 // Omega (where the maximum may lie) with less than this fraction of the receiver's area is
 // a degenerate set on constraint boundaries: the maximum is at a vertex.
 constexpr double kEmptyOmegaArea = 1e-12;
+// Receiver and emitter closer than this fraction of their sizes are treated as touching.
+constexpr double kTouching = 1e-12;
 
 struct Setup {
   const ConvexPolygon& receiver;
@@ -32,6 +36,7 @@ struct Setup {
   size_t clipped_size = 0;
   double clipped_area = 0;
   bool straddles = false;  // receiver on both sides of the emitter's plane
+  bool touching = false;   // receiver and emitter meet: F is discontinuous there
 
   PolygonRef receiver_ref() const {
     return {receiver.vertices, receiver.normal, receiver.area};
@@ -41,31 +46,55 @@ struct Setup {
   }
 };
 
-struct VertexSamples {
-  std::array<RestrictedFormFactor, 4> at{};
-  int n = 0;
+// F, gradient and restricted Hessian at the receiver's vertices, and, once concavity is in
+// question, at its edge midpoints and centroid too.
+struct Samples {
+  static constexpr int kMax = 9;
+  std::array<Vec2, kMax> pos{};
+  std::array<RestrictedFormFactor, kMax> at{};
+  int n = 0;      // vertices: samples [0, n)
+  int total = 0;  // all samples taken
   bool any_singular = false;
-  double f_min = 1, f_max = 0, f_err = 0, g_err = 0, g_sum = 0;
-  bool all_negative_definite = true;
+  double f_min = 1, f_max = 0;               // over the vertices
+  double f_err = 0, g_err = 0, g_sum = 0;    // over every sample
+  bool all_negative_definite = true;         // over every sample
+
+  void add(const Setup& s, const Vec3& x, Derivatives what) {
+    const PointFormFactor f = point_form_factor(x, s.receiver.normal, s.emitter, what);
+    pos[total] = s.frame.to_plane(x, s.receiver.vertices[0]);
+    const RestrictedFormFactor& r = at[total++] = restrict_to_plane(f, s.frame);
+    any_singular |= r.singular;
+    f_err = std::max(f_err, r.abs_error);
+    g_err = std::max(g_err, r.grad_abs_error);
+    g_sum += std::hypot(r.grad.x, r.grad.y);
+    all_negative_definite &= r.negative_definite();
+  }
 };
 
-VertexSamples sample_vertices(const Setup& s, Derivatives what) {
-  VertexSamples v;
+Samples sample_vertices(const Setup& s, Derivatives what) {
+  Samples v;
   v.n = static_cast<int>(s.receiver.vertices.size());
-  for (int j = 0; j < v.n; ++j) {
-    const PointFormFactor f =
-        point_form_factor(s.receiver.vertices[j], s.receiver.normal, s.emitter, what);
-    v.at[j] = restrict_to_plane(f, s.frame);
-    const RestrictedFormFactor& r = v.at[j];
-    v.any_singular |= r.singular;
-    v.f_min = std::min(v.f_min, r.F);
-    v.f_max = std::max(v.f_max, r.F);
-    v.f_err = std::max(v.f_err, r.abs_error);
-    v.g_err = std::max(v.g_err, r.grad_abs_error);
-    v.g_sum += std::hypot(r.grad.x, r.grad.y);
-    v.all_negative_definite &= r.negative_definite();
+  for (const Vec3& x : s.receiver.vertices) {
+    v.add(s, x, what);
+    v.f_min = std::min(v.f_min, v.at[v.total - 1].F);
+    v.f_max = std::max(v.f_max, v.at[v.total - 1].F);
   }
   return v;
+}
+
+// C1 (the concave region is convex) is false: the sweep found receivers whose vertex
+// Hessians are all negative definite while F is convex along an edge between them (see
+// tests/engine/bounds/concavity_counterexample_test.cpp). Concavity is therefore trusted only
+// when the Hessian is also negative definite at every edge midpoint and at the centroid.
+bool concave_at_interior_samples(const Setup& s, Samples& v) {
+  const auto& r = s.receiver.vertices;
+  Vec3 centroid;
+  for (int j = 0; j < v.n; ++j) {
+    v.add(s, (r[j] + r[(j + 1) % v.n]) * 0.5, Derivatives::kHessian);
+    centroid += r[j] / v.n;
+  }
+  v.add(s, centroid, Derivatives::kHessian);
+  return v.all_negative_definite && !v.any_singular;
 }
 
 double diameter(const Polygon2& p) {
@@ -77,7 +106,7 @@ double diameter(const Polygon2& p) {
 
 // U2: from vertex j, F can only grow into {p : g_j.(p - v_j) >= 0}; the maximum is at a
 // vertex unless the receiver meets all these half-planes in a set of positive area.
-bool maximum_at_vertex(const Setup& s, const VertexSamples& v) {
+bool maximum_at_vertex(const Setup& s, const Samples& v) {
   Polygon2 omega = s.r2;
   for (int j = 0; j < v.n && omega.size() >= 3; ++j) {
     const Vec2 g = v.at[j].grad;
@@ -86,16 +115,15 @@ bool maximum_at_vertex(const Setup& s, const VertexSamples& v) {
   return omega.size() < 3 || signed_area(omega) <= kEmptyOmegaArea * s.receiver.area;
 }
 
-std::array<Affine2, 4> tangent_planes(const Setup& s, const VertexSamples& v) {
-  std::array<Affine2, 4> t{};
-  for (int j = 0; j < v.n; ++j) {
-    t[j] = {v.at[j].F - dot(v.at[j].grad, s.r2[j]), v.at[j].grad};
-  }
+// Under concavity F lies below its tangent plane at every sample.
+std::vector<Affine2> tangent_planes(const Samples& v) {
+  std::vector<Affine2> t;
+  for (int k = 0; k < v.total; ++k) t.push_back({v.at[k].F - dot(v.at[k].grad, v.pos[k]), v.at[k].grad});
   return t;
 }
 
 // Rounding allowance of an LP value over the receiver: positions err by ~eps * diameter.
-double lp_margin(const Setup& s, const VertexSamples& v) {
+double lp_margin(const Setup& s, const Samples& v) {
   const double d = diameter(s.r2);
   return v.f_err + 2 * v.g_err * d + kRelativeMargin * v.g_sum * d;
 }
@@ -116,21 +144,21 @@ std::array<std::array<int, 3>, 2> triangles(int n, int diagonal) {
 
 // Linear bounds (paper 4.3.2): F >= secant S (concavity puts F above every chord) and
 // F <= min_j T_j, so F - S <= max_p (min_j T_j(p) - S(p)) = E_FF, an LP per triangle.
-void add_linear_bound(const Setup& s, const VertexSamples& v, FormFactorBounds& out) {
+void add_linear_bound(const Setup& s, const Samples& v, FormFactorBounds& out) {
   const double margin = lp_margin(s, v);
   for (int j = 0; j < v.n; ++j) out.vertex_F[j] = std::max(0.0, v.at[j].F - margin);
   // For a quad, split along the diagonal whose interpolant is higher (closer to F).
   out.diagonal = (v.n == 4 && v.at[1].F + v.at[3].F > v.at[0].F + v.at[2].F) ? 1 : 0;
-  const auto planes = tangent_planes(s, v);
+  const std::vector<Affine2> planes = tangent_planes(v);
   double e_ff = 0;
   for (const auto& tri : triangles(v.n, out.diagonal)) {
     if (tri[0] < 0) continue;
     const Vec2 p[3] = {s.r2[tri[0]], s.r2[tri[1]], s.r2[tri[2]]};
     const Affine2 secant = affine_through(p[0], p[1], p[2], out.vertex_F[tri[0]],
                                           out.vertex_F[tri[1]], out.vertex_F[tri[2]]);
-    std::array<Affine2, 4> gap{};
-    for (int j = 0; j < v.n; ++j) gap[j] = {planes[j].c - secant.c, planes[j].w - secant.w};
-    e_ff = std::max(e_ff, max_of_min(p, std::span(gap.data(), v.n)).value);
+    std::vector<Affine2> gap;
+    for (const Affine2& t : planes) gap.push_back({t.c - secant.c, t.w - secant.w});
+    e_ff = std::max(e_ff, max_of_min(p, gap).value);
   }
   out.linear_error = std::max(0.0, e_ff + margin);
 }
@@ -141,7 +169,10 @@ void conjecture_free_bounds(const Setup& s, FormFactorBounds& out, BoundPath pat
   const std::optional<double> geo = geometric_upper_bound(r, s.frame, e);
   const double kernel = kernel_upper_bound(r, e);
   out.min = kernel_lower_bound(r, e);
-  out.max = std::min(1.0, kernel);
+  // Every direction to the emitter lies in the lune between the receiver's horizon and the
+  // emitter's plane, whose form factor is (1 + cos(angle between n_R and -n_S)) / 2.
+  const double lune = std::min(1.0, (1 - dot(s.receiver.normal, s.emitter.normal)) / 2 + 1e-15);
+  out.max = std::min(lune, kernel);
   out.path = path_if_kernel;
   if (geo && *geo < out.max) {
     out.max = *geo;
@@ -201,11 +232,16 @@ absl::StatusOr<FormFactorBounds> form_factor_bounds(const ConvexPolygon& receive
   Setup s{receiver, emitter, TangentFrame::from_normal(receiver.normal), {}, {}, 0, 0, false};
 
   // Receiver wholly at or behind the one-sided emitter, or emitter wholly behind the receiver.
-  bool any_front = false, any_behind = false;
+  bool any_front = false, any_behind = false, receiver_reaches_plane = false;
   for (const Vec3& v : receiver.vertices) {
     const double h = dot(emitter.normal, v - emitter.vertices[0]);
     any_front |= h > 0;
     any_behind |= h < 0;
+    receiver_reaches_plane |= h <= 0;
+  }
+  bool emitter_reaches_plane = false;
+  for (const Vec3& v : emitter.vertices) {
+    emitter_reaches_plane |= dot(receiver.normal, v - receiver.vertices[0]) <= 0;
   }
   const ClipResult clip = clip_to_half_space<double>(
       emitter.vertices, receiver.normal, dot(receiver.normal, receiver.vertices[0]), s.clipped);
@@ -216,6 +252,12 @@ absl::StatusOr<FormFactorBounds> form_factor_bounds(const ConvexPolygon& receive
     return out;
   }
   s.straddles = any_behind;
+  // They can only meet where each reaches the other's plane; then measure.
+  if (receiver_reaches_plane && emitter_reaches_plane) {
+    const double scale = receiver.diameter + emitter.diameter;
+    s.touching = distance_polygon_polygon(receiver.vertices, receiver.normal, emitter.vertices,
+                                          emitter.normal) <= kTouching * scale;
+  }
   s.clipped_area =
       clip.cut ? 0.5 * norm(newell_normal(std::span<const Vec3>(s.clipped.data(), clip.size)))
                : emitter.area;
@@ -242,22 +284,26 @@ absl::StatusOr<FormFactorBounds> form_factor_bounds(const ConvexPolygon& receive
   }
 
   const bool uses_hessian = method != BoundMethod::kSimple;
-  const VertexSamples v =
-      sample_vertices(s, uses_hessian ? Derivatives::kHessian : Derivatives::kGradient);
-  if (v.any_singular || s.straddles) {
+  Samples v = sample_vertices(s, uses_hessian ? Derivatives::kHessian : Derivatives::kGradient);
+  if (v.any_singular || s.touching) {
     conjecture_free_bounds(s, out, BoundPath::kSingularFallback);
     finish(0, out);
     return out;
   }
-  out.min = v.f_min;  // U1, U2: the minimum is at a vertex
-  const bool concave = uses_hessian && v.all_negative_definite;
+  // U1, U2: the minimum is at a vertex; a receiver reaching behind the emitter has F = 0
+  // there. Vertices behind have zero gradient and Hessian, so they constrain nothing below
+  // and are never negative definite.
+  out.min = s.straddles ? 0 : v.f_min;
   double margin = v.f_err;
-  if (maximum_at_vertex(s, v)) {
+  const bool at_vertex = maximum_at_vertex(s, v);
+  const bool wants_concavity = method == BoundMethod::kLinear || !at_vertex;
+  const bool concave = uses_hessian && v.all_negative_definite && wants_concavity &&
+                       concave_at_interior_samples(s, v);
+  if (at_vertex) {
     out.max = v.f_max;
     out.path = BoundPath::kVertexMax;
   } else if (concave) {
-    const auto planes = tangent_planes(s, v);
-    out.max = std::max(v.f_max, max_of_min(s.r2, std::span(planes.data(), v.n)).value);
+    out.max = std::max(v.f_max, max_of_min(s.r2, tangent_planes(v)).value);
     out.path = BoundPath::kConcavityLp;
     margin = lp_margin(s, v);
   } else {
