@@ -398,13 +398,9 @@ TEST(LuxboundFf, HostileInputNeverCrashes) {
   }
 }
 
-// DISABLED until the engine is fixed: luxbound-ff dies with SIGSEGV on these lines. The
-// horizon clip (clip_to_half_space in src/math/polygon_clip.h, called by point_form_factor and
-// by the bounds) can write more than in.size() + 1 vertices into its fixed-size output when
-// the emitter vertices' heights above the receiver plane alternate in sign: a point on the
-// plane of an emitter with many vertices that is planar only within kPlanarityTolerance (or
-// only within rounding, for an exactly computed tilted polygon).
-TEST(LuxboundFf, DISABLED_ManyVertexEmitterAndAPointOnItsPlane) {
+// Regression: the horizon clip once overflowed its buffer when an emitter with many vertices,
+// planar only within tolerance, lay in the receiver's plane (heights alternating in sign).
+TEST(LuxboundFf, ManyVertexEmitterAndAPointOnItsPlane) {
   json emitter = json::array();
   for (int i = 0; i < kMaxPolygonVertices; ++i) {
     const double t = -2 * std::numbers::pi * i / kMaxPolygonVertices;  // facing down

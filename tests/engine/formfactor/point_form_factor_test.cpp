@@ -272,6 +272,21 @@ TEST(PointFormFactor, HorizonClipHessianIncludesMovingBoundaryTerm) {
   }
 }
 
+TEST(PointFormFactor, ManyVertexEmitterInTheReceiverPlaneIsSafe) {
+  // 32 vertices alternating 5e-10 above and below z = 1: the receiver's plane z = 1 is crossed
+  // at every edge, which a convex polygon cannot do; the clip must treat it as coplanar.
+  std::vector<Vec3> e;
+  for (int i = 0; i < kMaxPolygonVertices; ++i) {
+    const double t = -2 * std::numbers::pi * i / kMaxPolygonVertices;
+    e.push_back({std::cos(t), std::sin(t), 1 + (i % 2 == 0 ? 5e-10 : -5e-10)});
+  }
+  const auto em = make_convex_polygon(e);
+  ASSERT_TRUE(em.ok()) << em.status();
+  const auto f = point_form_factor({0.2, 0.1, 1 - 1e-12}, {0, 0, 1}, *em, Derivatives::kHessian);
+  EXPECT_EQ(f.F, 0.0);
+  EXPECT_TRUE(is_finite(f.grad));
+}
+
 TEST(PointFormFactor, NeverReturnsNonFinite) {
   RandomGeometry rg(3);
   for (int trial = 0; trial < 20000; ++trial) {

@@ -132,7 +132,7 @@ PointFormFactorT<T> point_form_factor(const Vec3T<T>& x, const Vec3T<T>& n,
     }
   }
 
-  out.F = std::clamp(-sum / (2 * kPi), T(0), T(1));
+  out.F = std::clamp(-sum / (2 * kPi), T(0), T(1)) + T(0);  // + 0 turns -0 into +0
   out.abs_error = 16 * kEps * err / (2 * kPi);
   if (out.singular) {
     out.abs_error = 1;  // F is discontinuous on the emitter's boundary

@@ -35,6 +35,11 @@ absl::StatusOr<ConvexPolygon> make_convex_polygon(std::span<const Vec3> v, std::
   }
   for (int i = 0; i < m; ++i) {
     if (!is_finite(v[i])) return invalid(what, absl::StrCat("vertex ", i, " is not finite"));
+    if (max_abs(v[i]) > kMaxCoordinate) {
+      return invalid(what, absl::StrFormat("vertex %d has a coordinate of magnitude %.3g m, over "
+                                           "the limit of %.0e m",
+                                           i, max_abs(v[i]), kMaxCoordinate));
+    }
   }
   double diameter = 0;
   for (int i = 0; i < m; ++i)

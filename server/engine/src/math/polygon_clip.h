@@ -17,12 +17,20 @@ struct ClipResult {
 
 // `out` must hold in.size() + 1 vertices. Vertices on the plane count as outside, so the
 // result never has a vertex strictly behind it; a polygon merely touching it is "not cut".
+// A convex polygon crosses a plane at most twice; more sign changes mean it lies in the plane
+// up to rounding, and then nothing of it is strictly in front.
 template <class T>
 ClipResult clip_to_half_space(std::span<const Vec3T<T>> in, const Vec3T<T>& n, T offset,
                               std::span<Vec3T<T>> out) {
   ClipResult res;
   const size_t m = in.size();
   auto height = [&](size_t i) { return dot(n, in[i]) - offset; };
+  int crossings = 0;
+  for (size_t i = 0; i < m; ++i) crossings += (height(i) > 0) != (height((i + 1) % m) > 0);
+  if (crossings > 2) {
+    res.cut = true;
+    return res;
+  }
   T hi = height(0);
   for (size_t i = 0; i < m; ++i) {
     const size_t j = (i + 1) % m;
