@@ -40,11 +40,11 @@ struct FormFactorBounds {
   BoundPath path = BoundPath::kSingularFallback;
   bool guaranteed = true;  // false only for the sampled baseline
   // Linear bounds (method kLinear, where F is concave): S(p) <= F(p) <= S(p) + linear_error,
-  // S the piecewise-linear interpolant of `vertex_F` over the triangulation that splits a
-  // quad along diagonal (0,2) if `diagonal` is 0, along (1,3) if 1.
+  // S the piecewise-linear interpolant of `secant_F` over the fan of triangles from the
+  // centroid to the ring (v0, m01, v1, m12, ..., m(n-1)0) of vertices and edge midpoints:
+  // secant_F[0, 2n) are the ring's values, secant_F[2n] the centroid's.
   std::optional<double> linear_error;
-  std::array<double, 4> vertex_F{};
-  int diagonal = 0;
+  std::array<double, 9> secant_F{};
 
   // Pointwise bounds at a point p of the receiver (constant ones when no linear bound).
   double lower_at(const ConvexPolygon& receiver, const Vec3& p) const;

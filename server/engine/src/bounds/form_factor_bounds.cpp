@@ -136,26 +136,49 @@ Affine2 affine_through(const Vec2& p0, const Vec2& p1, const Vec2& p2, double f0
   return {f0 - dot(w, p0), w};
 }
 
-std::array<std::array<int, 3>, 2> triangles(int n, int diagonal) {
-  if (n == 3) return {{{0, 1, 2}, {-1, -1, -1}}};
-  if (diagonal == 0) return {{{0, 1, 2}, {0, 2, 3}}};
-  return {{{0, 1, 3}, {1, 2, 3}}};
+// The secant of the linear bound lives on a fan around the centroid over the ring of
+// vertices and edge midpoints (v0, m01, v1, m12, ...): 2n triangles, all sample points used.
+struct SecantFan {
+  std::array<Vec2, Samples::kMax> pts{};  // [0, ring) the ring, [ring] the centroid
+  int ring = 0;
+};
+
+SecantFan secant_fan(std::span<const Vec2> v) {
+  SecantFan f;
+  const int n = static_cast<int>(v.size());
+  f.ring = 2 * n;
+  Vec2 c;
+  for (int j = 0; j < n; ++j) {
+    f.pts[2 * j] = v[j];
+    f.pts[2 * j + 1] = (v[j] + v[(j + 1) % n]) * 0.5;
+    c = c + v[j] * (1.0 / n);
+  }
+  f.pts[f.ring] = c;
+  return f;
+}
+
+// Sample index (Samples order: vertices, midpoints, centroid) of fan point k.
+int sample_of_fan_point(int k, int n) {
+  if (k == 2 * n) return 2 * n;
+  return k % 2 == 0 ? k / 2 : n + k / 2;
 }
 
 // Linear bounds (paper 4.3.2): F >= secant S (concavity puts F above every chord) and
-// F <= min_j T_j, so F - S <= max_p (min_j T_j(p) - S(p)) = E_FF, an LP per triangle.
+// F <= min_k T_k over the sample tangent planes, so F - S <= max_p (min_k T_k(p) - S(p)) =
+// E_FF, one LP per fan triangle.
 void add_linear_bound(const Setup& s, const Samples& v, FormFactorBounds& out) {
   const double margin = lp_margin(s, v);
-  for (int j = 0; j < v.n; ++j) out.vertex_F[j] = std::max(0.0, v.at[j].F - margin);
-  // For a quad, split along the diagonal whose interpolant is higher (closer to F).
-  out.diagonal = (v.n == 4 && v.at[1].F + v.at[3].F > v.at[0].F + v.at[2].F) ? 1 : 0;
+  const SecantFan fan = secant_fan(s.r2);
+  for (int k = 0; k <= fan.ring; ++k) {
+    out.secant_F[k] = std::max(0.0, v.at[sample_of_fan_point(k, v.n)].F - margin);
+  }
   const std::vector<Affine2> planes = tangent_planes(v);
   double e_ff = 0;
-  for (const auto& tri : triangles(v.n, out.diagonal)) {
-    if (tri[0] < 0) continue;
-    const Vec2 p[3] = {s.r2[tri[0]], s.r2[tri[1]], s.r2[tri[2]]};
-    const Affine2 secant = affine_through(p[0], p[1], p[2], out.vertex_F[tri[0]],
-                                          out.vertex_F[tri[1]], out.vertex_F[tri[2]]);
+  for (int k = 0; k < fan.ring; ++k) {
+    const int k1 = (k + 1) % fan.ring;
+    const Vec2 p[3] = {fan.pts[fan.ring], fan.pts[k], fan.pts[k1]};
+    const Affine2 secant = affine_through(p[0], p[1], p[2], out.secant_F[fan.ring],
+                                          out.secant_F[k], out.secant_F[k1]);
     std::vector<Affine2> gap;
     for (const Affine2& t : planes) gap.push_back({t.c - secant.c, t.w - secant.w});
     e_ff = std::max(e_ff, max_of_min(p, gap).value);
@@ -321,18 +344,21 @@ std::optional<double> FormFactorBounds::secant_at(const ConvexPolygon& receiver,
                                                   const Vec3& p) const {
   const TangentFrame f = TangentFrame::from_normal(receiver.normal);
   const Vec3& o = receiver.vertices[0];
+  std::array<Vec2, 4> v2{};
+  const int n = static_cast<int>(receiver.vertices.size());
+  for (int j = 0; j < n; ++j) v2[j] = f.to_plane(receiver.vertices[j], o);
+  const SecantFan fan = secant_fan(std::span<const Vec2>(v2.data(), n));
   const Vec2 q = f.to_plane(p, o);
-  for (const auto& tri : triangles(static_cast<int>(receiver.vertices.size()), diagonal)) {
-    if (tri[0] < 0) continue;
-    const Vec2 a = f.to_plane(receiver.vertices[tri[0]], o);
-    const Vec2 b = f.to_plane(receiver.vertices[tri[1]], o);
-    const Vec2 c = f.to_plane(receiver.vertices[tri[2]], o);
+  const Vec2 a = fan.pts[fan.ring];
+  for (int k = 0; k < fan.ring; ++k) {
+    const int k1 = (k + 1) % fan.ring;
+    const Vec2 b = fan.pts[k], c = fan.pts[k1];
     const double area = cross(b - a, c - a);
     const double la = cross(b - q, c - q) / area, lb = cross(c - q, a - q) / area;
     const double lc = 1 - la - lb;
     constexpr double kInside = -1e-9;  // barycentric tolerance for points on an edge
     if (la >= kInside && lb >= kInside && lc >= kInside) {
-      const double s = la * vertex_F[tri[0]] + lb * vertex_F[tri[1]] + lc * vertex_F[tri[2]];
+      const double s = la * secant_F[fan.ring] + lb * secant_F[k] + lc * secant_F[k1];
       return s * (1 - kRelativeMargin);
     }
   }
