@@ -103,6 +103,25 @@ TEST(FormFactorBounds, SharedEdgeFallsBackToAlwaysValidBounds) {
   EXPECT_LE(b.max, 1);
 }
 
+TEST(FormFactorBounds, SharedEdgeOffByRoundingIsStillTouching) {
+  // Found by the 10^6-pair sweep: a partly shared edge whose receiver vertices ended up 1e-17
+  // in front of the emitter's plane after a rigid motion. Points of the shared edge have F = 0
+  // (on the emitter's plane), so the minimum over the vertices (1.5e-14) was not a lower bound.
+  const ConvexPolygon r = polygon({{-0.6854349518269367, -0.11208875429735565, 2.2293312224418722},
+                                   {-0.6854349518269367, -0.097297390691860358, 2.2429485447132467},
+                                   {-0.6787205152447926, -0.097395627509728244, 2.2430552511907447},
+                                   {-0.6787205152447926, -0.11218699111522354, 2.2294379289193702}});
+  const ConvexPolygon e = polygon({{-0.68493523494977349, -0.11209606549841428, 2.229339163990959},
+                                   {-0.6790652518307102, -0.11218194738224775, 2.2294324503321055},
+                                   {-0.67898002798886747, -0.10655990948536441, 2.2292455922435956},
+                                   {-0.68485001110793076, -0.10647402760153094, 2.2291523059024492}});
+  for (BoundMethod m : {BoundMethod::kExhaustive, BoundMethod::kLinear, BoundMethod::kSimple}) {
+    const FormFactorBounds b = bounds(r, e, m);
+    EXPECT_EQ(b.path, BoundPath::kSingularFallback) << to_string(m);
+    EXPECT_EQ(b.min, 0) << to_string(m);
+  }
+}
+
 TEST(FormFactorBounds, WallBesideAFloorElementUsesTheStripSplit) {
   // A slanted panel reaches the floor plane but not the element: the projection bound is
   // undefined for the whole panel, yet the strip split still gives a useful finite bound.

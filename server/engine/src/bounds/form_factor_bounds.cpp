@@ -255,16 +255,19 @@ absl::StatusOr<FormFactorBounds> form_factor_bounds(const ConvexPolygon& receive
   Setup s{receiver, emitter, TangentFrame::from_normal(receiver.normal), {}, {}, 0, 0, false};
 
   // Receiver wholly at or behind the one-sided emitter, or emitter wholly behind the receiver.
+  // "Reaching" a plane allows for rounding: a shared edge moved by a rigid motion is off the
+  // other plane by ~1e-17 either way.
+  const double reach = kTouching * (receiver.diameter + emitter.diameter);
   bool any_front = false, any_behind = false, receiver_reaches_plane = false;
   for (const Vec3& v : receiver.vertices) {
     const double h = dot(emitter.normal, v - emitter.vertices[0]);
     any_front |= h > 0;
     any_behind |= h < 0;
-    receiver_reaches_plane |= h <= 0;
+    receiver_reaches_plane |= h <= reach;
   }
   bool emitter_reaches_plane = false;
   for (const Vec3& v : emitter.vertices) {
-    emitter_reaches_plane |= dot(receiver.normal, v - receiver.vertices[0]) <= 0;
+    emitter_reaches_plane |= dot(receiver.normal, v - receiver.vertices[0]) <= reach;
   }
   const ClipResult clip = clip_to_half_space<double>(
       emitter.vertices, receiver.normal, dot(receiver.normal, receiver.vertices[0]), s.clipped);
@@ -277,9 +280,8 @@ absl::StatusOr<FormFactorBounds> form_factor_bounds(const ConvexPolygon& receive
   s.straddles = any_behind;
   // They can only meet where each reaches the other's plane; then measure.
   if (receiver_reaches_plane && emitter_reaches_plane) {
-    const double scale = receiver.diameter + emitter.diameter;
     s.touching = distance_polygon_polygon(receiver.vertices, receiver.normal, emitter.vertices,
-                                          emitter.normal) <= kTouching * scale;
+                                          emitter.normal) <= reach;
   }
   s.clipped_area =
       clip.cut ? 0.5 * norm(newell_normal(std::span<const Vec3>(s.clipped.data(), clip.size)))
