@@ -1,5 +1,6 @@
 # Thin wrapper around CMake/CTest. Everything real lives in CMakeLists.txt.
 BUILD_DIR ?= build
+BENCH_DIR ?= build-bench
 JOBS ?= 2
 PACKAGES := $(shell grep -v '^\#' deploy/debian-build-packages.txt)
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
@@ -29,9 +30,12 @@ test: deps build
 	cd $(BUILD_DIR) && LUXBOUND_SWEEP_PAIRS=$(LUXBOUND_SWEEP_PAIRS) \
 	  ctest --output-on-failure -j $(JOBS)
 
-bench: deps build
-	$(BUILD_DIR)/bin/luxbound-bench-formfactor --benchmark_min_time=0.2
-	$(BUILD_DIR)/bin/luxbound-bench-bounds
+# Benchmarks run from their own Release (-O3) tree: the default tree is RelWithDebInfo.
+bench: deps
+	cmake -S . -B $(BENCH_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(BENCH_DIR) -j $(JOBS) --target luxbound-bench-formfactor luxbound-bench-bounds
+	$(BENCH_DIR)/bin/luxbound-bench-formfactor
+	$(BENCH_DIR)/bin/luxbound-bench-bounds
 
 clean:
-	rm -rf $(BUILD_DIR)
+	rm -rf $(BUILD_DIR) $(BENCH_DIR)

@@ -176,11 +176,17 @@ void add_linear_bound(const Setup& s, const Samples& v, FormFactorBounds& out) {
   double e_ff = 0;
   for (int k = 0; k < fan.ring; ++k) {
     const int k1 = (k + 1) % fan.ring;
-    const Vec2 p[3] = {fan.pts[fan.ring], fan.pts[k], fan.pts[k1]};
-    const Affine2 secant = affine_through(p[0], p[1], p[2], out.secant_F[fan.ring],
-                                          out.secant_F[k], out.secant_F[k1]);
-    std::vector<Affine2> gap;
-    for (const Affine2& t : planes) gap.push_back({t.c - secant.c, t.w - secant.w});
+    const int corner[3] = {fan.ring, k, k1};
+    const Vec2 p[3] = {fan.pts[corner[0]], fan.pts[corner[1]], fan.pts[corner[2]]};
+    const Affine2 secant = affine_through(p[0], p[1], p[2], out.secant_F[corner[0]],
+                                          out.secant_F[corner[1]], out.secant_F[corner[2]]);
+    // Every tangent plane bounds F everywhere; the triangle's own three are the tight ones
+    // there, and a 3-plane LP is far cheaper than a 9-plane one.
+    std::array<Affine2, 3> gap;
+    for (int c = 0; c < 3; ++c) {
+      const Affine2& t = planes[sample_of_fan_point(corner[c], v.n)];
+      gap[c] = {t.c - secant.c, t.w - secant.w};
+    }
     e_ff = std::max(e_ff, max_of_min(p, gap).value);
   }
   out.linear_error = std::max(0.0, e_ff + margin);

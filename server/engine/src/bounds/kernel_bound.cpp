@@ -20,7 +20,8 @@ struct Extremes {
   double a_min, a_max, b_min, b_max, r_max;
 };
 
-Extremes extremes(const PolygonRef& r, const PolygonRef& s) {
+// r_max costs a square root per vertex pair: only the lower bound asks for it.
+Extremes extremes(const PolygonRef& r, const PolygonRef& s, bool with_r_max) {
   Extremes e{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
              std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), 0};
   for (const Vec3& x : r.vertices) {
@@ -30,9 +31,10 @@ Extremes extremes(const PolygonRef& r, const PolygonRef& s) {
       e.a_max = std::max(e.a_max, a);
       e.b_min = std::min(e.b_min, b);
       e.b_max = std::max(e.b_max, b);
-      e.r_max = std::max(e.r_max, norm(y - x));
+      if (with_r_max) e.r_max = std::max(e.r_max, dot(y - x, y - x));
     }
   }
+  e.r_max = std::sqrt(e.r_max);
   return e;
 }
 
@@ -45,7 +47,7 @@ double triangle_lower_bound(const PolygonRef& r, const Vec3& normal, const Vec3&
                             const Vec3& c) {
   const std::array<Vec3, 3> tri{a, b, c};
   const PolygonRef piece{tri, normal, 0.5 * norm(cross(b - a, c - a))};
-  const Extremes e = extremes(r, piece);
+  const Extremes e = extremes(r, piece, true);
   // The heights a and b err by rounding in the normals and differences: a shared edge must
   // not yield a positive bound from a height of 1e-17.
   const double ha = e.a_min - kHeightRounding * e.r_max, hb = e.b_min - kHeightRounding * e.r_max;
@@ -84,7 +86,7 @@ double triangle_upper_bound(const PolygonRef& r, const Sphere& rs, const Vec3& n
                             const Vec3& a, const Vec3& b, const Vec3& c) {
   const std::array<Vec3, 3> tri{a, b, c};
   const PolygonRef piece{tri, normal, 0.5 * norm(cross(b - a, c - a))};
-  const Extremes e = extremes(r, piece);
+  const Extremes e = extremes(r, piece, false);
   if (!(e.a_max > 0 && e.b_max > 0)) return 0;
   const Sphere ps = bounding_sphere(tri);
   const double dist = (norm(ps.centre - rs.centre) - rs.radius - ps.radius) * (1 - kRoundingMargin);
@@ -115,7 +117,7 @@ double kernel_lower_bound(const PolygonRef& r, const PolygonRef& s) {
 }
 
 double kernel_upper_bound(const PolygonRef& r, const PolygonRef& s) {
-  const Extremes e = extremes(r, s);
+  const Extremes e = extremes(r, s, false);
   if (!(e.a_max > 0 && e.b_max > 0)) return 0;
   double scale = 0;
   for (const Vec3& v : r.vertices) scale = std::max(scale, max_abs(v));

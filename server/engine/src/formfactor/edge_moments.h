@@ -54,7 +54,12 @@ void add_graded(T a, T b, T h2, bool third, EdgeMoments<T>& m) {
     const T remaining = fabs(b - lo);
     const T len = remaining < dist ? remaining : dist;
     const T hi = lo + dir * len;
-    if (len <= dist / 8) {
+    // Rule order from the convergence rate rho ~ 4 dist / len: each tier errs below 1e-16.
+    if (len <= dist / 256) {
+      add_gauss_piece<T, 3>(lo, hi, h2, third, m);
+    } else if (len <= dist / 32) {
+      add_gauss_piece<T, 4>(lo, hi, h2, third, m);
+    } else if (len <= dist / 8) {
       add_gauss_piece<T, 6>(lo, hi, h2, third, m);
     } else if (len <= dist / 2) {
       add_gauss_piece<T, 10>(lo, hi, h2, third, m);
@@ -68,21 +73,23 @@ void add_graded(T a, T b, T h2, bool third, EdgeMoments<T>& m) {
 }  // namespace detail
 
 // s0 < s1 are the arc-length coordinates of the edge's ends, q0 = s0^2 + h^2 and
-// q1 = s1^2 + h^2 their squared distances, a1 = int 1/q (from the subtended angle, accurate
-// in every regime), gamma the subtended angle. `third` asks for the q^-3 moments (Hessian).
+// q1 = s1^2 + h^2 their squared distances (with their inverses), a1 = int 1/q (from the
+// subtended angle, accurate in every regime), gamma the subtended angle, inv_h2 = 1/h^2.
+// `third` asks for the q^-3 moments (Hessian).
 template <class T>
-EdgeMoments<T> edge_moments(T s0, T s1, T h, T q0, T q1, T a1, T gamma, bool third) {
+EdgeMoments<T> edge_moments(T s0, T s1, T h, T q0, T q1, T inv_q0, T inv_q1, T inv_h2, T a1,
+                            T gamma, bool third) {
   EdgeMoments<T> m;
   const T len = s1 - s0;
   // Differences of 1/q^k in factored form: exact cancellation-free expressions.
-  m.B2 = len * (s0 + s1) / (2 * q0 * q1);
-  if (third) m.B3 = len * (s0 + s1) * (q0 + q1) / (4 * q0 * q0 * q1 * q1);
+  m.B2 = len * (s0 + s1) * T(0.5) * inv_q0 * inv_q1;
+  if (third) m.B3 = len * (s0 + s1) * (q0 + q1) * T(0.25) * (inv_q0 * inv_q0) * (inv_q1 * inv_q1);
   if (gamma >= T(kQuadratureAngle)) {
-    const T h2 = h * h;
-    m.A2 = (s1 / q1 - s0 / q0 + a1) / (2 * h2);
+    m.A2 = (s1 * inv_q1 - s0 * inv_q0 + a1) * T(0.5) * inv_h2;
     if (third) {
-      m.A3 = (s1 / (q1 * q1) - s0 / (q0 * q0) + 3 * m.A2) / (4 * h2);
-      m.C3 = (m.A2 - s1 / (q1 * q1) + s0 / (q0 * q0)) / 4;
+      const T ends = s1 * inv_q1 * inv_q1 - s0 * inv_q0 * inv_q0;
+      m.A3 = (ends + 3 * m.A2) * T(0.25) * inv_h2;
+      m.C3 = (m.A2 - ends) * T(0.25);
     }
     return m;
   }

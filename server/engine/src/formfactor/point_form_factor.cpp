@@ -67,10 +67,10 @@ PointFormFactorT<T> point_form_factor(const Vec3T<T>& x, const Vec3T<T>& n,
   }
 
   // Horizon clip, in coordinates relative to x (cancellation-free for far-off origins).
-  std::array<Vec3T<T>, kMaxPolygonVertices> rel;
-  std::array<Vec3T<T>, kMaxPolygonVertices + 1> r;
-  for (size_t i = 0; i < m; ++i) rel[i] = emitter[i] - x;
-  const ClipResult clip = clip_to_half_space<T>(std::span(rel.data(), m), n, T(0), r);
+  VertexBuffer<T> rel, clipped;
+  for (size_t i = 0; i < m; ++i) rel.v[i] = emitter[i] - x;
+  const ClipResult clip = clip_to_half_space<T>(rel.first(m), n, T(0), clipped.all());
+  const Vec3T<T>* r = clipped.v;
   const size_t k = clip.size;
   if (k < 3) return out;  // nothing of the emitter is in front of the receiver
   out.horizon_clipped = clip.cut;
@@ -78,13 +78,19 @@ PointFormFactorT<T> point_form_factor(const Vec3T<T>& x, const Vec3T<T>& n,
 
   const bool grad = what != Derivatives::kNone;
   const bool hess = what == Derivatives::kHessian;
+  // Squared distances to the vertices, each shared by the two edges that meet there.
+  T q[kMaxPolygonVertices + 1], inv_q[kMaxPolygonVertices + 1];
+  for (size_t i = 0; i < k; ++i) q[i] = dot(r[i], r[i]);
+  if (grad)
+    for (size_t i = 0; i < k; ++i) inv_q[i] = 1 / q[i];
   T sum = 0, err = 0, gerr = 0, herr = 0;
   Vec3T<T> gsum;
-  Mat3T<T> hsum;
+  std::array<T, 6> hsum{};  // xx, xy, xz, yy, yz, zz
   T clip_a2 = 0;  // int 1/q^2 ds along the clip edge, for the moving-horizon Hessian term
   for (size_t i = 0; i < k; ++i) {
+    const size_t j = (i + 1) % k;
     const Vec3T<T>& r0 = r[i];
-    const Vec3T<T>& r1 = r[(i + 1) % k];
+    const Vec3T<T>& r1 = r[j];
     const Vec3T<T> e = r1 - r0;
     const T a2 = dot(e, e);
     if (a2 == 0) continue;  // a clip vertex that coincides with an emitter vertex
@@ -92,42 +98,56 @@ PointFormFactorT<T> point_form_factor(const Vec3T<T>& x, const Vec3T<T>& n,
     const T cn = norm(c);
     const T dt = dot(r0, r1);
     const T gamma = atan2(cn, dt);
-    const T q0 = dot(r0, r0), q1 = dot(r1, r1);
+    const T q0 = q[i], q1 = q[j];
     // x on the closed edge segment: derivatives diverge there.
     if (dt <= 0 && cn * cn <= T(kTouchDistance * kTouchDistance) * a2 * a2) {
       out.singular = true;
       continue;
     }
-    const T term = cn > 0 ? gamma * dot(n, c) / cn : T(0);
     // gamma / |c|, also in the collinear limit (x on the edge's line, beyond its ends).
-    const T ratio = cn > 0 ? gamma / cn : 1 / dt;
+    const T inv_cn = cn > 0 ? 1 / cn : T(0);
+    const T ratio = cn > 0 ? gamma * inv_cn : 1 / dt;
+    const T mixt = dot(n, c);
+    const T term = cn > 0 ? ratio * mixt : T(0);
     sum += term;
     err += fabs(term) * T(m + 2) + ratio * sqrt(q0 * a2);
     if (!grad) continue;
 
-    const T a = sqrt(a2);
-    const Vec3T<T> eh = e / a;
+    const T inv_a = 1 / sqrt(a2);
+    const T a = a2 * inv_a;
+    const Vec3T<T> eh = e * inv_a;
     const T s0 = dot(r0, eh);
-    const T s1 = s0 + a;
-    const T h = cn / a;
+    const T h = cn * inv_a;
     const Vec3T<T> p = r0 - eh * s0;  // foot of the perpendicular from x, relative to x
-    const T mu = dot(n, cross(p, eh));
-    const T a1 = ratio * a;  // int 1/q ds = gamma / h
-    const EdgeMoments<T> mo = edge_moments(s0, s1, h, q0, q1, a1, gamma, hess);
+    const T mu = mixt * inv_a;        // n . (p x eh)
+    const T a1 = ratio * a;           // int 1/q ds = gamma / h
+    const T inv_h2 = a2 * inv_cn * inv_cn;
+    const EdgeMoments<T> mo =
+        edge_moments(s0, s0 + a, h, q0, q1, inv_q[i], inv_q[j], inv_h2, a1, gamma, hess);
     const Vec3T<T> nxe = cross(n, eh);
     const Vec3T<T> v = p * mo.A2 + eh * mo.B2;
     gsum += nxe * a1 + v * (2 * mu);
-    const T vn = norm(v), pn = norm(p);
-    gerr += a1 + 2 * fabs(mu) * vn;
+    const T v_bound = h * mo.A2 + fabs(mo.B2);  // |v|, as |p| = h
+    gerr += a1 + 2 * fabs(mu) * v_bound;
     if (hess) {
-      herr += 2 * vn + fabs(mu * mo.A2) +
-              2 * fabs(mu) * (2 * pn * pn * mo.A3 + 4 * pn * fabs(mo.B3) + 2 * mo.C3);
-      hsum += Mat3T<T>::sym_outer(nxe, v);
-      hsum += Mat3T<T>::identity() * (-mu * mo.A2);
-      Mat3T<T> w = Mat3T<T>::sym_outer(p, p) * mo.A3;
-      w += Mat3T<T>::sym_outer(p, eh) * (2 * mo.B3);
-      w += Mat3T<T>::sym_outer(eh, eh) * mo.C3;
-      hsum += w * (2 * mu);
+      herr += 2 * v_bound + fabs(mu * mo.A2) +
+              2 * fabs(mu) * (2 * h * h * mo.A3 + 4 * h * fabs(mo.B3) + 2 * mo.C3);
+      // Q(nxe, v) - mu A2 Id + 2 mu (Q(p,p) A3 + 2 Q(p,eh) B3 + Q(eh,eh) C3), entry by entry.
+      // The last three terms are p u^T + eh w^T with u = 4 mu (A3 p + B3 eh) and
+      // w = 4 mu (B3 p + C3 eh), symmetric as a whole.
+      const Vec3T<T> u = (p * mo.A3 + eh * mo.B3) * (4 * mu);
+      const Vec3T<T> w = (p * mo.B3 + eh * mo.C3) * (4 * mu);
+      const T k_id = -mu * mo.A2;
+      const T N[3] = {nxe.x, nxe.y, nxe.z}, V[3] = {v.x, v.y, v.z};
+      const T P[3] = {p.x, p.y, p.z}, E[3] = {eh.x, eh.y, eh.z};
+      const T U[3] = {u.x, u.y, u.z}, W[3] = {w.x, w.y, w.z};
+      int idx = 0;
+      for (int ra = 0; ra < 3; ++ra) {
+        for (int cb = ra; cb < 3; ++cb) {
+          hsum[idx++] += N[ra] * V[cb] + V[ra] * N[cb] + P[ra] * U[cb] + E[ra] * W[cb] +
+                         (ra == cb ? k_id : T(0));
+        }
+      }
       if (static_cast<int>(i) == clip_edge) clip_a2 = mo.A2;
     }
   }
@@ -143,7 +163,12 @@ PointFormFactorT<T> point_form_factor(const Vec3T<T>& x, const Vec3T<T>& n,
     out.grad_abs_error = 16 * kEps * gerr / (2 * kPi);
   }
   if (hess) {
-    out.hessian = hsum * (-1 / kPi);
+    int idx = 0;
+    for (int ra = 0; ra < 3; ++ra) {
+      for (int cb = ra; cb < 3; ++cb) {
+        out.hessian(ra, cb) = out.hessian(cb, ra) = hsum[idx++] * (-1 / kPi);
+      }
+    }
     out.hessian_abs_error = 16 * kEps * herr / kPi;
     if (clip_edge >= 0) {
       // Moving x along n moves the horizon across the emitter: d2F/dn2 gains

@@ -2,12 +2,26 @@
 // Sutherland-Hodgman pass), shared by the kernel's horizon clip and the bounds.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <span>
 
+#include "luxbound/polygon.h"
 #include "luxbound/vec3.h"
 
 namespace luxbound {
+
+// Vertex storage for the hot paths, left uninitialised: zeroing 33 vertices on every
+// form-factor evaluation cost 10% of it. Elements are only read after being assigned.
+template <class T>
+struct VertexBuffer {
+  union {
+    Vec3T<T> v[kMaxPolygonVertices + 1];
+  };
+  VertexBuffer() {}
+  std::span<Vec3T<T>> all() { return {v, kMaxPolygonVertices + 1}; }
+  std::span<const Vec3T<T>> first(size_t n) const { return {v, n}; }
+};
 
 struct ClipResult {
   size_t size = 0;      // vertices written to the output
@@ -15,7 +29,7 @@ struct ClipResult {
   bool cut = false;     // some input vertex was strictly outside
 };
 
-// `out` must hold in.size() + 1 vertices. Vertices on the plane count as outside, so the
+// `in` holds at most kMaxPolygonVertices vertices, `out` in.size() + 1. Vertices on the plane count as outside, so the
 // result never has a vertex strictly behind it; a polygon merely touching it is "not cut".
 // A convex polygon crosses a plane at most twice; more sign changes mean it lies in the plane
 // up to rounding, and then nothing of it is strictly in front.
@@ -24,25 +38,23 @@ ClipResult clip_to_half_space(std::span<const Vec3T<T>> in, const Vec3T<T>& n, T
                               std::span<Vec3T<T>> out) {
   ClipResult res;
   const size_t m = in.size();
-  auto height = [&](size_t i) { return dot(n, in[i]) - offset; };
+  std::array<T, kMaxPolygonVertices> h;
   int crossings = 0;
-  for (size_t i = 0; i < m; ++i) crossings += (height(i) > 0) != (height((i + 1) % m) > 0);
+  for (size_t i = 0; i < m; ++i) h[i] = dot(n, in[i]) - offset;
+  for (size_t i = 0; i < m; ++i) crossings += (h[i] > 0) != (h[(i + 1) % m] > 0);
   if (crossings > 2) {
     res.cut = true;
     return res;
   }
-  T hi = height(0);
   for (size_t i = 0; i < m; ++i) {
     const size_t j = (i + 1) % m;
-    const T hj = height(j);
-    const bool in_i = hi > 0, in_j = hj > 0;
+    const bool in_i = h[i] > 0, in_j = h[j] > 0;
     if (in_i) out[res.size++] = in[i];
     if (in_i != in_j) {
       if (in_i) res.clip_edge = static_cast<int>(res.size);  // leaving: next edge on the plane
-      out[res.size++] = in[i] + (in[j] - in[i]) * (hi / (hi - hj));
+      out[res.size++] = in[i] + (in[j] - in[i]) * (h[i] / (h[i] - h[j]));
     }
-    if (hi < 0) res.cut = true;
-    hi = hj;
+    if (h[i] < 0) res.cut = true;
   }
   if (!res.cut) res.clip_edge = -1;
   return res;
