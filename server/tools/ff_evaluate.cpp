@@ -11,12 +11,17 @@ namespace {
 
 using nlohmann::ordered_json;
 
-ordered_json vec3_json(const Vec3& v) { return ordered_json::array({v.x, v.y, v.z}); }
+// Adding +0.0 prints -0.0 (from sign-symmetric sums) as 0.0.
+double number(double v) { return v + 0.0; }
+
+ordered_json vec3_json(const Vec3& v) {
+  return ordered_json::array({number(v.x), number(v.y), number(v.z)});
+}
 
 ordered_json point_json(const PointFormFactor& f) {
   ordered_json hessian = ordered_json::array();
   for (const auto& row : f.hessian.m)
-    hessian.push_back(ordered_json::array({row[0], row[1], row[2]}));
+    hessian.push_back(ordered_json::array({number(row[0]), number(row[1]), number(row[2])}));
   ordered_json out = ordered_json::object();
   out["F"] = f.F;
   out["grad"] = vec3_json(f.grad);

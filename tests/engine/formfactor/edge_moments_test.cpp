@@ -30,7 +30,7 @@ EdgeMoments<long double> brute(long double s0, long double s1, long double h) {
 EdgeMoments<double> moments(double s0, double s1, double h) {
   const double q0 = s0 * s0 + h * h, q1 = s1 * s1 + h * h;
   const double gamma = std::atan2(h * (s1 - s0), h * h + s0 * s1);
-  return edge_moments(s0, s1, h, q0, q1, gamma / h, gamma, true);
+  return edge_moments(s0, s1, h, q0, q1, 1 / q0, 1 / q1, 1 / (h * h), gamma / h, gamma, true);
 }
 
 void expect_match(double s0, double s1, double h) {
