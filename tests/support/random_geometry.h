@@ -1,4 +1,5 @@
-// Seeded random geometry for property tests: reproducible across runs and machines.
+// Seeded random geometry for property tests: reproducible across runs and machines built with
+// the same compiler (draws inside one call's argument list happen in the compiler's order).
 #pragma once
 
 #include <cmath>

@@ -41,6 +41,12 @@ inline std::vector<Vec3> floor_element(RandomGeometry& rg, double size) {
   return r;
 }
 
+// A random unit normal at `from` whose front half-space contains `to`.
+inline Vec3 normal_facing(RandomGeometry& rg, const Vec3& from, const Vec3& to) {
+  const Vec3 n = rg.unit_vector();
+  return dot(n, to - from) < 0 ? -n : n;
+}
+
 inline PairCase random_pair(RandomGeometry& rg, int index) {
   PairCase c;
   const double size = rg.log_uniform(0.01, 1);
@@ -54,10 +60,8 @@ inline PairCase random_pair(RandomGeometry& rg, int index) {
       Vec3 dir = rg.unit_vector();
       if (dir.z < 0) dir.z = -dir.z;
       const Vec3 at = centre + dir * dist;
-      Vec3 n = rg.unit_vector();
-      if (dot(n, centre - at) < 0) n = -n;
-      c.emitter = rg.convex_polygon(at, n, rg.integer(3, 5), size * rg.log_uniform(0.05, 5),
-                                    rg.uniform(0.1, 1));
+      c.emitter = rg.convex_polygon(at, normal_facing(rg, at, centre), rg.integer(3, 5),
+                                    size * rg.log_uniform(0.05, 5), rg.uniform(0.1, 1));
       break;
     }
     case 1:    // hinged on the receiver's edge x = 0, at a random dihedral angle
@@ -83,10 +87,8 @@ inline PairCase random_pair(RandomGeometry& rg, int index) {
       c.kind = "partly_behind";
       const Vec3 at = centre + Vec3{rg.uniform(-1, 1), rg.uniform(-1, 1), rg.uniform(-0.3, 0.5)} *
                                    (size * rg.log_uniform(0.5, 4));
-      Vec3 n = rg.unit_vector();
-      if (dot(n, centre - at) < 0) n = -n;
-      c.emitter = rg.convex_polygon(at, n, rg.integer(3, 5), size * rg.log_uniform(0.3, 3),
-                                    rg.uniform(0.2, 1));
+      c.emitter = rg.convex_polygon(at, normal_facing(rg, at, centre), rg.integer(3, 5),
+                                    size * rg.log_uniform(0.3, 3), rg.uniform(0.2, 1));
       break;
     }
     case 4: {  // parallel, facing down at the receiver, from far to very near
@@ -104,16 +106,14 @@ inline PairCase random_pair(RandomGeometry& rg, int index) {
       if (dir.z < 0.05) dir.z = 0.05 + rg.uniform(0, 0.95);
       dir = dir / norm(dir);
       const Vec3 at = centre + dir * dist;
-      Vec3 n = rg.unit_vector();
-      if (dot(n, centre - at) < 0) n = -n;
-      c.emitter = rg.convex_polygon(at, n, rg.integer(3, 5), dist * rg.log_uniform(0.1, 3),
-                                    rg.uniform(0.1, 1));
+      c.emitter = rg.convex_polygon(at, normal_facing(rg, at, centre), rg.integer(3, 5),
+                                    dist * rg.log_uniform(0.1, 3), rg.uniform(0.1, 1));
       break;
     }
     case 7: {  // an emitter passing through the receiver: F jumps where they meet
       c.kind = "piercing";
-      const Vec3 at = centre + Vec3{rg.uniform(-0.3, 0.3), rg.uniform(-0.2, 0.2),
-                                    rg.uniform(-0.2, 0.2)} * size;
+      const Vec3 at =
+          centre + Vec3{rg.uniform(-0.3, 0.3), rg.uniform(-0.2, 0.2), rg.uniform(-0.2, 0.2)} * size;
       c.emitter = rg.convex_polygon(at, rg.unit_vector(), rg.integer(3, 5),
                                     size * rg.log_uniform(0.3, 2), rg.uniform(0.3, 1));
       break;
@@ -121,8 +121,8 @@ inline PairCase random_pair(RandomGeometry& rg, int index) {
     default: {  // a small emitter close to the receiver, tilted: strongly curved F
       c.kind = "close_small";
       const double h = size * rg.log_uniform(0.01, 0.5);
-      const Vec3 at = centre + Vec3{rg.uniform(-0.7, 0.7), rg.uniform(-0.7, 0.7), 0} * size +
-                      Vec3{0, 0, h};
+      const Vec3 at =
+          centre + Vec3{rg.uniform(-0.7, 0.7), rg.uniform(-0.7, 0.7), 0} * size + Vec3{0, 0, h};
       Vec3 n = rg.unit_vector();
       if (n.z > -0.2) n.z = -0.2 - rg.uniform(0, 0.8);
       n = n / norm(n);
