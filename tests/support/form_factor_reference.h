@@ -17,9 +17,7 @@ namespace luxbound::testing {
 
 using LVec3 = Vec3T<long double>;
 
-inline std::vector<LVec3> to_long(const std::vector<Vec3>& v) {
-  return {v.begin(), v.end()};
-}
+inline std::vector<LVec3> to_long(const std::vector<Vec3>& v) { return {v.begin(), v.end()}; }
 
 inline PointFormFactorT<long double> kernel_ld(const LVec3& x, const LVec3& n,
                                                const std::vector<LVec3>& e, const LVec3& ns,
@@ -116,8 +114,8 @@ class CubatureFormFactor {
         const Vec3 y = a + (b - a) * u + (c - b) * (u * v);
         const Vec3 d = y - x;
         const double r2 = dot(d, d);
-        const double k = std::max(0.0, dot(n, d)) * std::max(0.0, -dot(ns, d)) /
-                         (std::numbers::pi * r2 * r2);
+        const double k =
+            std::max(0.0, dot(n, d)) * std::max(0.0, -dot(ns, d)) / (std::numbers::pi * r2 * r2);
         sum += weights_[i] * weights_[j] * u * k;
       }
     }

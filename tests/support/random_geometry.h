@@ -32,8 +32,8 @@ class RandomGeometry {
 
   // A convex polygon with `sides` vertices (3 or 4 in the main sweeps), centred at `centre`,
   // counter-clockwise around `normal`, of size ~`size` and aspect ratio `aspect` (<= 1).
-  std::vector<Vec3> convex_polygon(const Vec3& centre, const Vec3& normal, int sides,
-                                   double size, double aspect) {
+  std::vector<Vec3> convex_polygon(const Vec3& centre, const Vec3& normal, int sides, double size,
+                                   double aspect) {
     const TangentFrame f = TangentFrame::from_normal(normal);
     const double spin = uniform(0, 2 * std::numbers::pi);
     std::vector<double> angles;

@@ -27,7 +27,8 @@ std::vector<Vec3> dense_samples(const std::vector<Vec3>& r) {
   constexpr int kGrid = 33;
   std::vector<Vec3> pts(r.begin(), r.end());
   for (size_t i = 0; i < r.size(); ++i) {
-    for (int k = 1; k < kGrid; ++k) pts.push_back(r[i] + (r[(i + 1) % r.size()] - r[i]) * (k / 33.0));
+    for (int k = 1; k < kGrid; ++k)
+      pts.push_back(r[i] + (r[(i + 1) % r.size()] - r[i]) * (k / 33.0));
   }
   for (int a = 1; a < kGrid; ++a) {
     for (int b = 1; b < kGrid; ++b) {
@@ -89,15 +90,17 @@ TEST(BoundValiditySweep, NoGuaranteedMethodIsViolated) {
     bool lischinski_far = false;
     std::map<BoundMethod, bool> bad;
     for (const Vec3& p : dense_samples(receiver->vertices)) {
-      const PointFormFactor f = point_form_factor(p, receiver->normal, *emitter, Derivatives::kNone);
+      const PointFormFactor f =
+          point_form_factor(p, receiver->normal, *emitter, Derivatives::kNone);
       if (f.singular) continue;  // F is discontinuous where the receiver touches the emitter
       for (BoundMethod m : kMethods) {
         const FormFactorBounds& b = bounds[m];
         const double lo = b.lower_at(*receiver, p), hi = b.upper_at(*receiver, p);
         if (f.F + f.abs_error < lo || f.F - f.abs_error > hi) {
           if (!bad[m] && m != BoundMethod::kLischinski) {
-            ADD_FAILURE() << to_string(m) << " violated (path " << to_string(b.path) << "): F="
-                          << f.F << " not in [" << lo << ", " << hi << "] " << describe(c);
+            ADD_FAILURE() << to_string(m) << " violated (path " << to_string(b.path)
+                          << "): F=" << f.F << " not in [" << lo << ", " << hi << "] "
+                          << describe(c);
           }
           bad[m] = true;
           if (m == BoundMethod::kLischinski && f.F > hi * 1.01) lischinski_far = true;

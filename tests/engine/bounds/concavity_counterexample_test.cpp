@@ -25,7 +25,8 @@ TEST(ConcavityCounterexample, VertexHessiansConcaveButEdgeMidpointConvex) {
   const ConvexPolygon e = *make_convex_polygon(kEmitter);
   const TangentFrame frame = TangentFrame::from_normal(r.normal);
   for (const Vec3& v : r.vertices) {
-    const auto f = restrict_to_plane(point_form_factor(v, r.normal, e, Derivatives::kHessian), frame);
+    const auto f =
+        restrict_to_plane(point_form_factor(v, r.normal, e, Derivatives::kHessian), frame);
     EXPECT_TRUE(f.negative_definite());
   }
   // Second derivative along the edge from vertex 2 to vertex 0 at its midpoint, by a

@@ -82,8 +82,8 @@ TEST(FormFactorBounds, FarReceiverHasItsMaximumAtAVertex) {
 
 TEST(FormFactorBounds, CertifiedContainsTheSampledRange) {
   const ConvexPolygon e = polygon(kCeiling);
-  for (const ConvexPolygon& r : {floor_square(-0.2, -0.1, 0.3), floor_square(0.8, 0.8, 0.5),
-                                 floor_square(-3, 0, 1)}) {
+  for (const ConvexPolygon& r :
+       {floor_square(-0.2, -0.1, 0.3), floor_square(0.8, 0.8, 0.5), floor_square(-3, 0, 1)}) {
     const auto [lo, hi] = sampled_range(r, e);
     const FormFactorBounds b = bounds(r, e, BoundMethod::kCertified);
     EXPECT_LE(b.min, lo);
@@ -107,14 +107,16 @@ TEST(FormFactorBounds, SharedEdgeOffByRoundingIsStillTouching) {
   // Found by the 10^6-pair sweep: a partly shared edge whose receiver vertices ended up 1e-17
   // in front of the emitter's plane after a rigid motion. Points of the shared edge have F = 0
   // (on the emitter's plane), so the minimum over the vertices (1.5e-14) was not a lower bound.
-  const ConvexPolygon r = polygon({{-0.6854349518269367, -0.11208875429735565, 2.2293312224418722},
-                                   {-0.6854349518269367, -0.097297390691860358, 2.2429485447132467},
-                                   {-0.6787205152447926, -0.097395627509728244, 2.2430552511907447},
-                                   {-0.6787205152447926, -0.11218699111522354, 2.2294379289193702}});
-  const ConvexPolygon e = polygon({{-0.68493523494977349, -0.11209606549841428, 2.229339163990959},
-                                   {-0.6790652518307102, -0.11218194738224775, 2.2294324503321055},
-                                   {-0.67898002798886747, -0.10655990948536441, 2.2292455922435956},
-                                   {-0.68485001110793076, -0.10647402760153094, 2.2291523059024492}});
+  const ConvexPolygon r =
+      polygon({{-0.6854349518269367, -0.11208875429735565, 2.2293312224418722},
+               {-0.6854349518269367, -0.097297390691860358, 2.2429485447132467},
+               {-0.6787205152447926, -0.097395627509728244, 2.2430552511907447},
+               {-0.6787205152447926, -0.11218699111522354, 2.2294379289193702}});
+  const ConvexPolygon e =
+      polygon({{-0.68493523494977349, -0.11209606549841428, 2.229339163990959},
+               {-0.6790652518307102, -0.11218194738224775, 2.2294324503321055},
+               {-0.67898002798886747, -0.10655990948536441, 2.2292455922435956},
+               {-0.68485001110793076, -0.10647402760153094, 2.2291523059024492}});
   for (BoundMethod m : {BoundMethod::kExhaustive, BoundMethod::kLinear, BoundMethod::kSimple}) {
     const FormFactorBounds b = bounds(r, e, m);
     EXPECT_EQ(b.path, BoundPath::kSingularFallback) << to_string(m);
@@ -138,8 +140,7 @@ TEST(FormFactorBounds, WallBesideAFloorElementUsesTheStripSplit) {
 TEST(FormFactorBounds, NotFacingIsZero) {
   const ConvexPolygon e = polygon(kCeiling);
   const ConvexPolygon above = polygon({{0, 0, 2}, {0.1, 0, 2}, {0.1, 0.1, 2}, {0, 0.1, 2}});
-  const ConvexPolygon facing_down =
-      polygon({{0, 0, 0}, {0, 0.1, 0}, {0.1, 0.1, 0}, {0.1, 0, 0}});
+  const ConvexPolygon facing_down = polygon({{0, 0, 0}, {0, 0.1, 0}, {0.1, 0.1, 0}, {0.1, 0, 0}});
   for (BoundMethod m : kAll) {
     EXPECT_EQ(bounds(above, e, m).max, 0) << to_string(m);
     EXPECT_EQ(bounds(facing_down, e, m).path, BoundPath::kNotFacing) << to_string(m);
@@ -157,8 +158,8 @@ TEST(FormFactorBounds, RejectsReceiversThatAreNotTrianglesOrQuads) {
 
 TEST(FormFactorBounds, LischinskiIsNotGuaranteedAndCanMiss) {
   // A small emitter low over the middle of a large receiver: the peak falls between samples.
-  const ConvexPolygon e = polygon({{0.3, 0.3, 0.05}, {0.3, 0.4, 0.05}, {0.4, 0.4, 0.05},
-                                   {0.4, 0.3, 0.05}});
+  const ConvexPolygon e =
+      polygon({{0.3, 0.3, 0.05}, {0.3, 0.4, 0.05}, {0.4, 0.4, 0.05}, {0.4, 0.3, 0.05}});
   const ConvexPolygon r = floor_square(0, 0, 1);
   const FormFactorBounds b = bounds(r, e, BoundMethod::kLischinski);
   EXPECT_FALSE(b.guaranteed);

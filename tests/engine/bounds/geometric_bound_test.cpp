@@ -23,12 +23,13 @@ TEST(GeometricBound, BoundsTheSampledMaximumOverTheReceiver) {
   testing::RandomGeometry rg(31);
   int finite = 0;
   for (int trial = 0; trial < 1000; ++trial) {
-    const auto rv = rg.convex_polygon({0, 0, 0}, {0, 0, 1}, rg.integer(3, 4), rg.uniform(0.05, 1), 1);
+    const auto rv =
+        rg.convex_polygon({0, 0, 0}, {0, 0, 1}, rg.integer(3, 4), rg.uniform(0.05, 1), 1);
     Vec3 n = rg.unit_vector();
     if (n.z > 0) n.z = -n.z;
     const double z = rg.log_uniform(0.01, 2);
-    const auto ev = rg.convex_polygon({rg.uniform(-1, 1), rg.uniform(-1, 1), z}, n, rg.integer(3, 5),
-                                      rg.uniform(0.05, 1), rg.uniform(0.2, 1));
+    const auto ev = rg.convex_polygon({rg.uniform(-1, 1), rg.uniform(-1, 1), z}, n,
+                                      rg.integer(3, 5), rg.uniform(0.05, 1), rg.uniform(0.2, 1));
     const auto r = *make_convex_polygon(rv);
     const auto e = make_convex_polygon(ev);
     if (!e.ok()) continue;

@@ -14,7 +14,8 @@ TEST(KernelBound, BracketsFOnRandomSeparatedPairs) {
   testing::RandomGeometry rg(23);
   int positive_lower = 0;
   for (int trial = 0; trial < 2000; ++trial) {
-    const auto rv = rg.convex_polygon({0, 0, 0}, {0, 0, 1}, rg.integer(3, 4), 0.2, rg.uniform(0.3, 1));
+    const auto rv =
+        rg.convex_polygon({0, 0, 0}, {0, 0, 1}, rg.integer(3, 4), 0.2, rg.uniform(0.3, 1));
     Vec3 n = rg.unit_vector();
     if (n.z > -0.1) n.z = -0.1 - rg.uniform(0, 0.9);
     const auto ev = rg.convex_polygon({rg.uniform(-1, 1), rg.uniform(-1, 1), rg.uniform(0.3, 2)},

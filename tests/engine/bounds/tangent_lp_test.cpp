@@ -21,15 +21,15 @@ TEST(TangentLp, MatchesABruteForceGrid) {
       for (int j = 0; j <= 200; ++j) {
         // Bilinear sampling of the convex quad.
         const double s = i / 200.0, t = j / 200.0;
-        const Vec2 p = quad[0] * ((1 - s) * (1 - t)) + quad[1] * (s * (1 - t)) +
-                       quad[2] * (s * t) + quad[3] * ((1 - s) * t);
+        const Vec2 p = quad[0] * ((1 - s) * (1 - t)) + quad[1] * (s * (1 - t)) + quad[2] * (s * t) +
+                       quad[3] * ((1 - s) * t);
         double v = 1e300;
         for (const Affine2& f : fs) v = std::min(v, f.at(p));
         brute = std::max(brute, v);
       }
     }
-    EXPECT_GE(got.value, brute - 1e-12) << trial;   // never below a feasible value
-    EXPECT_LE(got.value, brute + 0.02) << trial;    // and attained (grid resolution)
+    EXPECT_GE(got.value, brute - 1e-12) << trial;  // never below a feasible value
+    EXPECT_LE(got.value, brute + 0.02) << trial;   // and attained (grid resolution)
   }
 }
 

@@ -36,7 +36,9 @@ EdgeMoments<double> moments(double s0, double s1, double h) {
 void expect_match(double s0, double s1, double h) {
   const auto got = moments(s0, s1, h);
   const auto ref = brute(s0, s1, h);
-  auto near = [](double a, long double b) { return std::fabs(a - double(b)) <= 1e-9 * std::fabs(double(b)); };
+  auto near = [](double a, long double b) {
+    return std::fabs(a - double(b)) <= 1e-9 * std::fabs(double(b));
+  };
   EXPECT_TRUE(near(got.A2, ref.A2)) << s0 << " " << s1 << " " << h << " A2 " << got.A2;
   EXPECT_TRUE(near(got.B2, ref.B2) || std::fabs(got.B2 - double(ref.B2)) < 1e-9 * got.A2 * h);
   EXPECT_TRUE(near(got.A3, ref.A3)) << s0 << " " << s1 << " " << h << " A3 " << got.A3;
@@ -50,9 +52,9 @@ TEST(EdgeMoments, ClosedFormsMatchBruteQuadrature) {
 }
 
 TEST(EdgeMoments, QuadratureMatchesBruteQuadratureAtSmallAngles) {
-  expect_match(10.0, 10.5, 1.0);   // far edge: gamma ~ 0.005
-  expect_match(-0.5, 0.5, 20.0);   // far, foot inside
-  expect_match(0.01, 3.0, 1e-4);   // on the line's extension, graded partition
+  expect_match(10.0, 10.5, 1.0);  // far edge: gamma ~ 0.005
+  expect_match(-0.5, 0.5, 20.0);  // far, foot inside
+  expect_match(0.01, 3.0, 1e-4);  // on the line's extension, graded partition
   expect_match(-3.0, -0.01, 1e-4);
 }
 

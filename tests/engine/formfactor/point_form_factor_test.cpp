@@ -1,10 +1,9 @@
-#include "luxbound/form_factor.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
+#include "luxbound/form_factor.h"
 #include "support/form_factor_reference.h"
 #include "support/random_geometry.h"
 
@@ -91,8 +90,8 @@ TEST(PointFormFactor, MatchesCubatureAtRandomConfigurations) {
     const ConvexPolygon em = polygon(e);
     // Receiver point in front of the emitter, at least 0.3 diameters from it.
     const Vec3 dir = rg.unit_vector();
-    const Vec3 x = em.vertices[0] + (em.normal * (0.3 + rg.uniform(0, 2)) + dir * rg.uniform(0, 1)) *
-                                        em.diameter;
+    const Vec3 x = em.vertices[0] +
+                   (em.normal * (0.3 + rg.uniform(0, 2)) + dir * rg.uniform(0, 1)) * em.diameter;
     if (dot(em.normal, x - em.vertices[0]) < 0.3 * em.diameter) continue;
     const Vec3 n = rg.chance(0.3) ? -em.normal : rg.unit_vector();
     const double ref = cubature(x, n, e, em.normal);
@@ -147,9 +146,9 @@ TEST(PointFormFactor, DerivativesMatchFiniteDifferencesAtRandomConfigurations) {
     const auto e = rg.convex_polygon(rg.point_in_box(1), rg.unit_vector(), rg.integer(3, 5),
                                      rg.log_uniform(0.05, 2), rg.uniform(0.1, 1));
     const ConvexPolygon em = polygon(e);
-    const Vec3 x = em.vertices[0] + (em.normal * rg.uniform(0.05, 2) +
-                                     rg.unit_vector() * rg.uniform(0, 1.5)) *
-                                        em.diameter;
+    const Vec3 x =
+        em.vertices[0] +
+        (em.normal * rg.uniform(0.05, 2) + rg.unit_vector() * rg.uniform(0, 1.5)) * em.diameter;
     const Vec3 n = rg.unit_vector();
     // Keep the difference stencil clear of the emitter's plane and of the horizon events
     // (a vertex crossing the receiver's plane), where F is not smooth.
@@ -260,7 +259,8 @@ TEST(PointFormFactor, HardCaseFarFromOrigin) {
 
 TEST(PointFormFactor, HorizonClipHessianIncludesMovingBoundaryTerm) {
   // A tilted emitter crossing the receiver's plane; move x along the receiver normal.
-  const std::vector<Vec3> e{{-0.5, -0.5, -0.3}, {-0.5, 0.5, -0.3}, {0.5, 0.5, 0.9}, {0.5, -0.5, 0.9}};
+  const std::vector<Vec3> e{
+      {-0.5, -0.5, -0.3}, {-0.5, 0.5, -0.3}, {0.5, 0.5, 0.9}, {0.5, -0.5, 0.9}};
   const ConvexPolygon em = polygon(e);
   ASSERT_LT(em.normal.z, 0);
   for (const Vec3 x : {Vec3{0.3, 0.2, 0.2}, Vec3{0.4, -0.1, 0.3}}) {
@@ -298,11 +298,20 @@ TEST(PointFormFactor, NeverReturnsNonFinite) {
     Vec3 x;
     const Vec3 a = em->vertices[0], b = em->vertices[1];
     switch (trial % 5) {
-      case 0: x = a; break;
-      case 1: x = a + (b - a) * rg.uniform(0, 1); break;
-      case 2: x = a + (b - a) * rg.uniform(-2, 3) + em->normal * rg.log_uniform(1e-15, 1e-6); break;
-      case 3: x = a + (em->vertices[2] - a) * 0.3 + (b - a) * 0.3; break;
-      default: x = rg.point_in_box(2);
+      case 0:
+        x = a;
+        break;
+      case 1:
+        x = a + (b - a) * rg.uniform(0, 1);
+        break;
+      case 2:
+        x = a + (b - a) * rg.uniform(-2, 3) + em->normal * rg.log_uniform(1e-15, 1e-6);
+        break;
+      case 3:
+        x = a + (em->vertices[2] - a) * 0.3 + (b - a) * 0.3;
+        break;
+      default:
+        x = rg.point_in_box(2);
     }
     const Vec3 n = rg.unit_vector();
     const auto f = point_form_factor(x, n, *em, Derivatives::kHessian);

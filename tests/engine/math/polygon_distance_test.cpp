@@ -17,7 +17,8 @@ TEST(PolygonDistance, EdgeToEdgeAndVertexToEdge) {
   const std::vector<Vec3> wall{{1.5, 0, 0}, {1.5, 1, 0}, {1.5, 1, 1}, {1.5, 0, 1}};
   EXPECT_DOUBLE_EQ(distance_polygon_polygon(kFloor, {0, 0, 1}, wall, {-1, 0, 0}), 0.5);
   // Skew segments.
-  EXPECT_NEAR(distance_segment_segment({0, 0, 0}, {1, 0, 0}, {0.5, -1, 1}, {0.5, 1, 1}), 1.0, 1e-15);
+  EXPECT_NEAR(distance_segment_segment({0, 0, 0}, {1, 0, 0}, {0.5, -1, 1}, {0.5, 1, 1}), 1.0,
+              1e-15);
 }
 
 TEST(PolygonDistance, PiercingAndTouchingAreZero) {

@@ -12,7 +12,7 @@ namespace luxbound {
 
 // Limits and tolerances of polygon validation, all relative to the polygon's diameter.
 inline constexpr int kMaxPolygonVertices = 32;
-inline constexpr double kMaxCoordinate = 1e9;      // metres from the origin
+inline constexpr double kMaxCoordinate = 1e9;        // metres from the origin
 inline constexpr double kPlanarityTolerance = 1e-9;  // out-of-plane distance / diameter
 inline constexpr double kMinEdgeLength = 1e-12;      // edge length / diameter
 inline constexpr double kMinArea = 1e-20;            // area / diameter^2

@@ -29,7 +29,8 @@ struct RestrictedFormFactor {
   // so under any perturbation of its entries within their rounding error.
   bool negative_definite() const {
     const double e = 2 * hessian_abs_error;
-    return huu < -e && hvv < -e && (huu + e) * (hvv + e) - (std::fabs(huv) + e) * (std::fabs(huv) + e) > 0;
+    return huu < -e && hvv < -e &&
+           (huu + e) * (hvv + e) - (std::fabs(huv) + e) * (std::fabs(huv) + e) > 0;
   }
 };
 

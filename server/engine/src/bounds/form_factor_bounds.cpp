@@ -31,16 +31,14 @@ struct Setup {
   const ConvexPolygon& receiver;
   const ConvexPolygon& emitter;
   TangentFrame frame;
-  Polygon2 r2;                          // receiver in frame coordinates, origin at vertex 0
+  Polygon2 r2;  // receiver in frame coordinates, origin at vertex 0
   std::array<Vec3, kMaxPolygonVertices + 1> clipped;  // emitter part in front of the receiver
   size_t clipped_size = 0;
   double clipped_area = 0;
   bool straddles = false;  // receiver on both sides of the emitter's plane
   bool touching = false;   // receiver and emitter meet: F is discontinuous there
 
-  PolygonRef receiver_ref() const {
-    return {receiver.vertices, receiver.normal, receiver.area};
-  }
+  PolygonRef receiver_ref() const { return {receiver.vertices, receiver.normal, receiver.area}; }
   PolygonRef emitter_ref() const {
     return {std::span<const Vec3>(clipped.data(), clipped_size), emitter.normal, clipped_area};
   }
@@ -55,9 +53,9 @@ struct Samples {
   int n = 0;      // vertices: samples [0, n)
   int total = 0;  // all samples taken
   bool any_singular = false;
-  double f_min = 1, f_max = 0;               // over the vertices
-  double f_err = 0, g_err = 0, g_sum = 0;    // over every sample
-  bool all_negative_definite = true;         // over every sample
+  double f_min = 1, f_max = 0;             // over the vertices
+  double f_err = 0, g_err = 0, g_sum = 0;  // over every sample
+  bool all_negative_definite = true;       // over every sample
 
   void add(const Setup& s, const Vec3& x, Derivatives what) {
     const PointFormFactor f = point_form_factor(x, s.receiver.normal, s.emitter, what);
@@ -118,7 +116,8 @@ bool maximum_at_vertex(const Setup& s, const Samples& v) {
 // Under concavity F lies below its tangent plane at every sample.
 std::vector<Affine2> tangent_planes(const Samples& v) {
   std::vector<Affine2> t;
-  for (int k = 0; k < v.total; ++k) t.push_back({v.at[k].F - dot(v.at[k].grad, v.pos[k]), v.at[k].grad});
+  for (int k = 0; k < v.total; ++k)
+    t.push_back({v.at[k].F - dot(v.at[k].grad, v.pos[k]), v.at[k].grad});
   return t;
 }
 
@@ -132,7 +131,8 @@ Affine2 affine_through(const Vec2& p0, const Vec2& p1, const Vec2& p2, double f0
                        double f2) {
   const Vec2 a = p1 - p0, b = p2 - p0;
   const double det = cross(a, b);
-  const Vec2 w{((f1 - f0) * b.y - (f2 - f0) * a.y) / det, (a.x * (f2 - f0) - b.x * (f1 - f0)) / det};
+  const Vec2 w{((f1 - f0) * b.y - (f2 - f0) * a.y) / det,
+               (a.x * (f2 - f0) - b.x * (f1 - f0)) / det};
   return {f0 - dot(w, p0), w};
 }
 
@@ -218,11 +218,16 @@ void finish(double margin, FormFactorBounds& out) {
 
 std::string_view to_string(BoundMethod m) {
   switch (m) {
-    case BoundMethod::kExhaustive: return "exhaustive";
-    case BoundMethod::kLinear: return "linear";
-    case BoundMethod::kCertified: return "certified";
-    case BoundMethod::kSimple: return "simple";
-    case BoundMethod::kLischinski: return "lischinski";
+    case BoundMethod::kExhaustive:
+      return "exhaustive";
+    case BoundMethod::kLinear:
+      return "linear";
+    case BoundMethod::kCertified:
+      return "certified";
+    case BoundMethod::kSimple:
+      return "simple";
+    case BoundMethod::kLischinski:
+      return "lischinski";
   }
   return "?";
 }
@@ -237,13 +242,20 @@ std::optional<BoundMethod> parse_bound_method(std::string_view name) {
 
 std::string_view to_string(BoundPath p) {
   switch (p) {
-    case BoundPath::kNotFacing: return "not_facing";
-    case BoundPath::kVertexMax: return "vertex_max";
-    case BoundPath::kConcavityLp: return "concavity_lp";
-    case BoundPath::kGeometric: return "geometric";
-    case BoundPath::kKernel: return "kernel";
-    case BoundPath::kSingularFallback: return "singular_fallback";
-    case BoundPath::kSampled: return "sampled";
+    case BoundPath::kNotFacing:
+      return "not_facing";
+    case BoundPath::kVertexMax:
+      return "vertex_max";
+    case BoundPath::kConcavityLp:
+      return "concavity_lp";
+    case BoundPath::kGeometric:
+      return "geometric";
+    case BoundPath::kKernel:
+      return "kernel";
+    case BoundPath::kSingularFallback:
+      return "singular_fallback";
+    case BoundPath::kSampled:
+      return "sampled";
   }
   return "?";
 }

@@ -59,7 +59,8 @@ double projected_bound(const PolygonRef& r, const TangentFrame& f, std::span<con
 double centred_rectangle_form_factor(double a, double b, double h) {
   const double x = a / h, y = b / h;
   const double sx = std::sqrt(1 + x * x), sy = std::sqrt(1 + y * y);
-  const double f = (2 / std::numbers::pi) * (x / sx * std::atan(y / sx) + y / sy * std::atan(x / sy));
+  const double f =
+      (2 / std::numbers::pi) * (x / sx * std::atan(y / sx) + y / sy * std::atan(x / sy));
   return std::min(1.0, f * (1 + kRoundingMargin));
 }
 
@@ -86,8 +87,8 @@ std::optional<double> geometric_upper_bound(const PolygonRef& r, const TangentFr
     const PolygonRef strip{low_part, e.normal, polygon_area(low_part, e.normal)};
     const double strip_bound = kernel_upper_bound(r, strip);
     if (!std::isfinite(strip_bound)) return std::nullopt;  // the emitter meets the receiver
-    const double bound = projected_bound(r, f, std::span<const Vec3>(top.data(), t.size)) +
-                         strip_bound;
+    const double bound =
+        projected_bound(r, f, std::span<const Vec3>(top.data(), t.size)) + strip_bound;
     best = std::min(best.value_or(1.0), bound);
   }
   return best;

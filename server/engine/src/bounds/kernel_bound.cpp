@@ -58,8 +58,8 @@ double triangle_lower_bound(const PolygonRef& r, const Vec3& normal, const Vec3&
 
 // Sums the bound over the 4^levels midpoint subdivisions of a triangle: each piece has its
 // own extreme cosines and distances, so the sum approaches the true minimum as pieces shrink.
-double subdivided_lower_bound(const PolygonRef& r, const Vec3& normal, const Vec3& a,
-                              const Vec3& b, const Vec3& c, int levels) {
+double subdivided_lower_bound(const PolygonRef& r, const Vec3& normal, const Vec3& a, const Vec3& b,
+                              const Vec3& c, int levels) {
   if (levels == 0) return triangle_lower_bound(r, normal, a, b, c);
   const Vec3 ab = (a + b) * 0.5, bc = (b + c) * 0.5, ca = (c + a) * 0.5;
   return subdivided_lower_bound(r, normal, a, ab, ca, levels - 1) +

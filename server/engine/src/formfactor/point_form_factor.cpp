@@ -86,7 +86,7 @@ PointFormFactorT<T> point_form_factor(const Vec3T<T>& x, const Vec3T<T>& n,
   T sum = 0, err = 0, gerr = 0, herr = 0;
   Vec3T<T> gsum;
   std::array<T, 6> hsum{};  // xx, xy, xz, yy, yz, zz
-  T clip_a2 = 0;  // int 1/q^2 ds along the clip edge, for the moving-horizon Hessian term
+  T clip_a2 = 0;            // int 1/q^2 ds along the clip edge, for the moving-horizon Hessian term
   for (size_t i = 0; i < k; ++i) {
     const size_t j = (i + 1) % k;
     const Vec3T<T>& r0 = r[i];

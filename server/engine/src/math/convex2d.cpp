@@ -26,9 +26,8 @@ double signed_area(std::span<const Vec2> poly) {
 }
 
 Polygon2 convex_hull(std::vector<Vec2> p) {
-  std::sort(p.begin(), p.end(), [](const Vec2& a, const Vec2& b) {
-    return a.x < b.x || (a.x == b.x && a.y < b.y);
-  });
+  std::sort(p.begin(), p.end(),
+            [](const Vec2& a, const Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   if (p.size() < 3) return p;
   Polygon2 h(2 * p.size());
   size_t k = 0;

@@ -48,8 +48,8 @@ absl::StatusOr<ConvexPolygon> make_convex_polygon(std::span<const Vec3> v, std::
   for (int i = 0; i < m; ++i) {
     const double len = norm(v[(i + 1) % m] - v[i]);
     if (len <= kMinEdgeLength * diameter) {
-      return invalid(what, absl::StrCat("edge ", i, " (vertex ", i, " to ", (i + 1) % m,
-                                        ") has zero length"));
+      return invalid(
+          what, absl::StrCat("edge ", i, " (vertex ", i, " to ", (i + 1) % m, ") has zero length"));
     }
   }
   const Vec3 nn = newell_normal(v);

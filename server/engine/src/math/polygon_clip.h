@@ -24,15 +24,15 @@ struct VertexBuffer {
 };
 
 struct ClipResult {
-  size_t size = 0;      // vertices written to the output
-  int clip_edge = -1;   // output edge (i, i+1) lying on the clipping plane, if a cut happened
-  bool cut = false;     // some input vertex was strictly outside
+  size_t size = 0;     // vertices written to the output
+  int clip_edge = -1;  // output edge (i, i+1) lying on the clipping plane, if a cut happened
+  bool cut = false;    // some input vertex was strictly outside
 };
 
-// `in` holds at most kMaxPolygonVertices vertices, `out` in.size() + 1. Vertices on the plane count as outside, so the
-// result never has a vertex strictly behind it; a polygon merely touching it is "not cut".
-// A convex polygon crosses a plane at most twice; more sign changes mean it lies in the plane
-// up to rounding, and then nothing of it is strictly in front.
+// `in` holds at most kMaxPolygonVertices vertices, `out` in.size() + 1. Vertices on the plane count
+// as outside, so the result never has a vertex strictly behind it; a polygon merely touching it is
+// "not cut". A convex polygon crosses a plane at most twice; more sign changes mean it lies in the
+// plane up to rounding, and then nothing of it is strictly in front.
 template <class T>
 ClipResult clip_to_half_space(std::span<const Vec3T<T>> in, const Vec3T<T>& n, T offset,
                               std::span<Vec3T<T>> out) {
