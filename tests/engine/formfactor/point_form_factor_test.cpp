@@ -83,7 +83,7 @@ TEST(PointFormFactor, MatchesCubatureAtRandomConfigurations) {
   CubatureFormFactor cubature(1e-12);
   int checked = 0;
   double worst = 0;
-  for (int trial = 0; trial < 10000; ++trial) {
+  for (int trial = 0; trial < 100000 && checked < 10000; ++trial) {
     const double size = rg.log_uniform(0.05, 2);
     const auto e = rg.convex_polygon(rg.point_in_box(1), rg.unit_vector(), rg.integer(3, 6), size,
                                      rg.uniform(0.2, 1));
@@ -101,7 +101,7 @@ TEST(PointFormFactor, MatchesCubatureAtRandomConfigurations) {
     ASSERT_NEAR(got, ref, 1e-9 * ref) << "trial " << trial;
     ++checked;
   }
-  EXPECT_GE(checked, 5000);
+  EXPECT_EQ(checked, 10000);
   RecordProperty("worst_relative_error", std::to_string(worst));
 }
 
@@ -142,7 +142,7 @@ void expect_derivatives_match(const Config& c, double step, double rel_tol,
 TEST(PointFormFactor, DerivativesMatchFiniteDifferencesAtRandomConfigurations) {
   RandomGeometry rg(7);
   int checked = 0;
-  for (int trial = 0; trial < 10000 && !HasFailure(); ++trial) {
+  for (int trial = 0; trial < 100000 && checked < 10000 && !HasFailure(); ++trial) {
     const auto e = rg.convex_polygon(rg.point_in_box(1), rg.unit_vector(), rg.integer(3, 5),
                                      rg.log_uniform(0.05, 2), rg.uniform(0.1, 1));
     const ConvexPolygon em = polygon(e);
@@ -159,7 +159,7 @@ TEST(PointFormFactor, DerivativesMatchFiniteDifferencesAtRandomConfigurations) {
     expect_derivatives_match({x, n, e}, 1e-3 * clearance, 1e-7, "trial " + std::to_string(trial));
     ++checked;
   }
-  EXPECT_GE(checked, 5000);
+  EXPECT_EQ(checked, 10000);
 }
 
 TEST(PointFormFactor, HardCaseTinyAndFarEmitters) {
