@@ -1,0 +1,80 @@
+// The engine's scene: what a solve needs, in SI units, already validated. Built from the
+// API's protobuf Scene by the service or the client (the engine itself has no protobuf).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "luxbound/polygon.h"
+#include "luxbound/vec3.h"
+
+namespace luxbound {
+
+enum class SurfaceRole {
+  kNormal,       // reflects, occludes and receives
+  kCalculation,  // a virtual work plane: receives only, neither reflects nor occludes
+};
+
+struct Surface {
+  std::string id;
+  std::vector<ConvexPolygon> polygons;  // each counter-clockwise seen from the front
+  double reflectance = 0;               // diffuse, in [0, 1)
+  double exitance_lm_per_m2 = 0;        // self-emitted luminous exitance, >= 0 (one-sided)
+  SurfaceRole role = SurfaceRole::kNormal;
+};
+
+struct CalculationPoint {
+  std::string id;
+  Vec3 position;  // m
+  Vec3 normal;    // unit: the side whose illuminance is asked for
+};
+
+// A lighting designer's grid: count_u x count_v points at the centres of the cells of the
+// parallelogram origin + s edge_u + t edge_v, s, t in [0, 1], all facing `normal`.
+struct CalculationGrid {
+  std::string id;
+  Vec3 origin, edge_u, edge_v;  // m
+  int count_u = 1, count_v = 1;
+  Vec3 normal;  // unit
+};
+
+struct Scene {
+  std::string name;
+  std::vector<Surface> surfaces;
+  std::vector<CalculationPoint> points;
+  std::vector<CalculationGrid> grids;
+};
+
+enum class Criterion {
+  kHanrahan,           // refine while F_estimate B A > eps (no bounds; baseline)
+  kLischinskiSampled,  // sampled F at vertices and centre (not reliable; baseline)
+  kSimple,             // U1/U2 + geometric upper bound
+  kExhaustive,         // the paper's algorithm
+  kExhaustiveLinear,   // with linear bounds
+  kCertified,          // conjecture-free bounds
+};
+
+struct Budget {
+  int64_t max_elements = 200000;
+  int64_t max_links = 5000000;
+  double max_seconds = 600;
+  int64_t max_memory_bytes = int64_t{4} << 30;
+};
+
+// Which answers the user wants, by id. All three empty means: every point and grid, and
+// every surface when the scene has neither points nor grids.
+struct Outputs {
+  std::vector<std::string> surfaces, points, grids;
+};
+
+struct Targets {
+  std::optional<double> max_width_lux;       // largest allowed width of each range, lux
+  std::optional<double> max_relative_width;  // largest allowed width / upper, in (0, 1]
+  Criterion criterion = Criterion::kExhaustive;
+  Budget budget;
+  Outputs outputs;
+};
+
+}  // namespace luxbound
