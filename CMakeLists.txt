@@ -22,7 +22,9 @@ find_package(nlohmann_json 3 REQUIRED)
 
 enable_testing()
 
+add_subdirectory(proto)
 add_subdirectory(server)
+add_subdirectory(client)
 add_subdirectory(tests)
 option(LUXBOUND_BENCH "Build the Google Benchmark programs" ON)
 if(LUXBOUND_BENCH)

@@ -22,7 +22,17 @@ luxbound_test(tangent_lp_test engine/bounds/tangent_lp_test.cpp)
 luxbound_test(kernel_bound_test engine/bounds/kernel_bound_test.cpp)
 luxbound_test(geometric_bound_test engine/bounds/geometric_bound_test.cpp)
 luxbound_test(form_factor_bounds_test engine/bounds/form_factor_bounds_test.cpp)
+luxbound_test(solver_test engine/solve/solver_test.cpp)
 luxbound_test(bound_validity_sweep_test engine/bounds/bound_validity_sweep_test.cpp)
 luxbound_test(concavity_counterexample_test engine/bounds/concavity_counterexample_test.cpp)
 
 add_subdirectory(tools)
+add_subdirectory(client)
+
+# The solver against the shared reference scenes (reads them through the client library).
+add_executable(cornell_reference_test engine/solve/cornell_reference_test.cpp)
+target_link_libraries(cornell_reference_test PRIVATE luxbound_client_core luxbound_engine
+                                                     luxbound_flags GTest::gtest_main)
+target_compile_definitions(cornell_reference_test
+                           PRIVATE LUXBOUND_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+gtest_discover_tests(cornell_reference_test DISCOVERY_TIMEOUT 60)

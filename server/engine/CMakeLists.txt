@@ -9,6 +9,10 @@ add_library(luxbound_engine
   src/bounds/kernel_bound.cpp
   src/bounds/geometric_bound.cpp
   src/bounds/form_factor_bounds.cpp
+  src/visibility/shaft.cpp
+  src/visibility/point_occlusion.cpp
+  src/hierarchy/element_tree.cpp
+  src/solve/solver.cpp
 )
 target_include_directories(luxbound_engine PUBLIC include PRIVATE .)
 target_link_libraries(luxbound_engine

@@ -1,0 +1,60 @@
+#include "client/scene_json.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <memory>
+
+#include "absl/strings/str_cat.h"
+#include "google/protobuf/util/json_util.h"
+
+namespace luxbound::client {
+namespace {
+
+namespace pbutil = google::protobuf::util;
+
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+
+}  // namespace
+
+absl::StatusOr<v1::Scene> scene_from_json(std::string_view json) {
+  v1::Scene scene;
+  pbutil::JsonParseOptions options;
+  options.ignore_unknown_fields = false;
+  const pbutil::Status status = pbutil::JsonStringToMessage(
+      google::protobuf::StringPiece(json.data(), json.size()), &scene, options);
+  if (!status.ok()) return absl::InvalidArgumentError(status.message().ToString());
+  return scene;
+}
+
+absl::StatusOr<v1::Scene> scene_from_file(const std::filesystem::path& path) {
+  const std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
+  if (file == nullptr)
+    return absl::ErrnoToStatus(errno, absl::StrCat(path.string(), ": cannot open"));
+  std::string json;
+  char buffer[1 << 16];
+  size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) json.append(buffer, n);
+  if (std::ferror(file.get())) {
+    return absl::ErrnoToStatus(errno, absl::StrCat(path.string(), ": cannot read"));
+  }
+  absl::StatusOr<v1::Scene> scene = scene_from_json(json);
+  if (!scene.ok()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat(path.string(), ": ", std::string(scene.status().message())));
+  }
+  return scene;
+}
+
+std::string result_to_json(const v1::SolveResult& result) {
+  pbutil::JsonPrintOptions options;
+  options.add_whitespace = true;
+  options.always_print_primitive_fields = true;
+  options.preserve_proto_field_names = true;
+  std::string json;
+  if (!pbutil::MessageToJsonString(result, &json, options).ok()) return "";
+  return json;
+}
+
+}  // namespace luxbound::client

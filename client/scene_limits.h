@@ -1,0 +1,21 @@
+// Size limits of a luxbound.v1.Scene, checked by validate_scene. They keep one request's work
+// and memory bounded; the proto comments in proto/luxbound/v1/scene.proto quote them.
+#pragma once
+
+#include <cstdint>
+
+namespace luxbound::client {
+
+inline constexpr int64_t kMaxSurfaces = 100000;
+// Faces in all: polygons plus mesh faces, over every surface.
+inline constexpr int64_t kMaxFaces = 1000000;
+inline constexpr int64_t kMaxPoints = 1000000;
+// Grid points in all: the sum of count_u x count_v over every grid.
+inline constexpr int64_t kMaxGridPoints = 1000000;
+// Ids of surfaces, points and grids: 1 to this many characters (Unicode code points).
+inline constexpr int64_t kMaxIdLength = 128;
+// validate_scene and validate_targets list at most this many violations, then one more that
+// counts the rest, so that a huge bad scene gets a bounded answer.
+inline constexpr int64_t kMaxViolations = 1000;
+
+}  // namespace luxbound::client

@@ -1,0 +1,371 @@
+#include "client/scene_validation.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
+
+#include "absl/strings/escaping.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/strip.h"
+#include "client/scene_limits.h"
+#include "luxbound/polygon.h"
+#include "luxbound/vec3.h"
+
+namespace luxbound::client {
+namespace {
+
+// Sine of the angle below which a grid's two edges count as parallel.
+constexpr double kParallelSine = 1e-9;
+
+// Collects violations, at most kMaxViolations of them, and counts the rest.
+class Violations {
+ public:
+  void add(std::string field, std::string description) {
+    if (static_cast<int64_t>(list_.size()) < kMaxViolations) {
+      list_.push_back({std::move(field), std::move(description)});
+    } else {
+      ++omitted_;
+    }
+  }
+
+  std::vector<FieldViolation> take() && {
+    if (omitted_ > 0) {
+      list_.push_back({"", absl::StrCat("and ", omitted_, " more problems not listed")});
+    }
+    return std::move(list_);
+  }
+
+ private:
+  std::vector<FieldViolation> list_;
+  int64_t omitted_ = 0;
+};
+
+// Shortest round-trip form, with the JSON names of the non-finite values.
+std::string num(double v) {
+  if (std::isnan(v)) return "NaN";
+  if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
+  char buf[32];
+  const auto result = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, result.ptr);
+}
+
+std::string quoted(const std::string& s) {
+  return absl::StrCat("\"", absl::Utf8SafeCEscape(s), "\"");
+}
+
+Vec3 to_vec3(const v1::Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+Vec3 unit(const Vec3& v) {
+  const Vec3 scaled = v / max_abs(v);  // no overflow or underflow in the norm
+  return scaled / norm(scaled);
+}
+
+bool check_finite(Violations& out, const std::string& field, double v) {
+  if (std::isfinite(v)) return true;
+  out.add(field, absl::StrCat(num(v), " is not a finite number"));
+  return false;
+}
+
+bool check_finite(Violations& out, const std::string& field, const v1::Vec3& v) {
+  const bool x = check_finite(out, field + ".x", v.x());
+  const bool y = check_finite(out, field + ".y", v.y());
+  const bool z = check_finite(out, field + ".z", v.z());
+  return x && y && z;
+}
+
+bool check_magnitude(Violations& out, const std::string& field, const v1::Vec3& v) {
+  const double m = max_abs(to_vec3(v));
+  if (m <= kMaxCoordinate) return true;
+  out.add(field, absl::StrCat("has a coordinate of magnitude ", num(m), " m, over the limit of ",
+                              num(kMaxCoordinate), " m"));
+  return false;
+}
+
+// A finite position within kMaxCoordinate of the origin.
+bool check_position(Violations& out, const std::string& field, const v1::Vec3& v) {
+  return check_finite(out, field, v) && check_magnitude(out, field, v);
+}
+
+// A finite nonzero direction.
+bool check_direction(Violations& out, const std::string& field, const v1::Vec3& v) {
+  if (!check_finite(out, field, v)) return false;
+  if (max_abs(to_vec3(v)) > 0) return true;
+  out.add(field, "is zero (or missing), must be a nonzero vector");
+  return false;
+}
+
+int64_t utf8_length(std::string_view s) {
+  int64_t n = 0;
+  for (const char c : s) n += (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+  return n;
+}
+
+bool check_id(Violations& out, const std::string& field, const std::string& id) {
+  if (id.empty()) {
+    out.add(field, "is empty, an id is required");
+    return false;
+  }
+  const int64_t length = utf8_length(id);
+  if (length > kMaxIdLength) {
+    out.add(field, absl::StrCat("has ", length, " characters, the limit is ", kMaxIdLength));
+    return false;
+  }
+  return true;
+}
+
+// The ids seen so far in one namespace, each with the element that used it first.
+class IdRegistry {
+ public:
+  void check(Violations& out, const std::string& field, const std::string& id,
+             const char* collection, int index) {
+    if (!check_id(out, field, id)) return;
+    const auto [it, inserted] = first_.try_emplace(id, Use{collection, index});
+    if (!inserted) {
+      out.add(field, absl::StrCat(quoted(id), " is also the id of ", it->second.collection, "[",
+                                  it->second.index, "]"));
+    }
+  }
+
+ private:
+  struct Use {
+    const char* collection;
+    int index;
+  };
+  std::unordered_map<std::string_view, Use> first_;  // views into the validated scene
+};
+
+// make_convex_polygon's objection to `vertices`, if any, without its "what: " prefix.
+std::optional<std::string> polygon_problem(std::span<const Vec3> vertices, std::string_view what) {
+  const absl::StatusOr<ConvexPolygon> polygon = make_convex_polygon(vertices, what);
+  if (polygon.ok()) return std::nullopt;
+  const std::string message(polygon.status().message());
+  absl::string_view description(message);
+  absl::ConsumePrefix(&description, absl::StrCat(std::string(what), ": "));
+  return std::string(description);
+}
+
+void check_polygon(Violations& out, const std::string& field, const v1::Polygon& polygon) {
+  std::vector<Vec3> vertices;
+  vertices.reserve(polygon.vertices_size());
+  bool finite = true;
+  for (int k = 0; k < polygon.vertices_size(); ++k) {
+    finite &= check_finite(out, absl::StrCat(field, ".vertices[", k, "]"), polygon.vertices(k));
+    vertices.push_back(to_vec3(polygon.vertices(k)));
+  }
+  if (!finite) return;
+  if (auto problem = polygon_problem(vertices, field)) out.add(field, *std::move(problem));
+}
+
+// 3 or 4 when valid, else 0.
+uint32_t face_size(const v1::Mesh& mesh) {
+  const uint32_t size = mesh.face_size() == 0 ? 3 : mesh.face_size();
+  return size == 3 || size == 4 ? size : 0;
+}
+
+int64_t face_count(const v1::Mesh& mesh) {
+  const uint32_t size = face_size(mesh);
+  return size == 0 ? 0 : mesh.indices_size() / size;
+}
+
+void check_mesh(Violations& out, const std::string& field, const v1::Mesh& mesh) {
+  bool vertices_ok = true;
+  for (int k = 0; k < mesh.vertices_size(); ++k) {
+    vertices_ok &= check_position(out, absl::StrCat(field, ".vertices[", k, "]"), mesh.vertices(k));
+  }
+  const uint32_t size = face_size(mesh);
+  if (size == 0) {
+    out.add(field + ".face_size", absl::StrCat(mesh.face_size(), " is not 3 or 4 (0 means 3)"));
+  } else if (mesh.indices_size() % size != 0) {
+    out.add(field + ".indices", absl::StrCat("has ", mesh.indices_size(),
+                                             " entries, not a multiple of the face size ", size));
+  }
+  const auto vertex_count = static_cast<uint32_t>(mesh.vertices_size());
+  for (int k = 0; k < mesh.indices_size(); ++k) {
+    if (mesh.indices(k) >= vertex_count) {
+      out.add(absl::StrCat(field, ".indices[", k, "]"),
+              absl::StrCat(mesh.indices(k), " is out of range: the mesh has ", vertex_count,
+                           " vertices"));
+    }
+  }
+  if (!vertices_ok || size == 0) return;
+  std::vector<Vec3> face;
+  for (int64_t f = 0; f < face_count(mesh); ++f) {
+    const int first = static_cast<int>(f * size);
+    face.clear();
+    for (int k = first; k < first + static_cast<int>(size); ++k) {
+      if (mesh.indices(k) >= vertex_count) break;
+      face.push_back(to_vec3(mesh.vertices(static_cast<int>(mesh.indices(k)))));
+    }
+    if (face.size() != size) continue;  // reported above
+    if (auto problem = polygon_problem(face, "face")) {
+      out.add(field, absl::StrCat("face ", f, " (indices[", first, "..", first + size - 1,
+                                  "]): ", *problem));
+    }
+  }
+}
+
+void check_surface(Violations& out, const std::string& path, const v1::Surface& surface) {
+  for (int j = 0; j < surface.polygons_size(); ++j) {
+    check_polygon(out, absl::StrCat(path, ".polygons[", j, "]"), surface.polygons(j));
+  }
+  if (surface.has_mesh()) check_mesh(out, path + ".mesh", surface.mesh());
+  if (surface.polygons_size() == 0 && surface.mesh().indices_size() == 0) {
+    out.add(path, "has no geometry: neither polygons nor mesh faces");
+  }
+  const double reflectance = surface.reflectance();
+  if (check_finite(out, path + ".reflectance", reflectance) &&
+      !(reflectance >= 0 && reflectance < 1)) {
+    out.add(path + ".reflectance", absl::StrCat(num(reflectance), " is outside [0, 1)"));
+  }
+  const double exitance = surface.exitance_lm_per_m2();
+  if (check_finite(out, path + ".exitance_lm_per_m2", exitance) && exitance < 0) {
+    out.add(path + ".exitance_lm_per_m2",
+            absl::StrCat(num(exitance), " is negative, must be >= 0"));
+  }
+  if (!v1::Surface::Role_IsValid(surface.role())) {
+    out.add(path + ".role", absl::StrCat(surface.role(), " is not a valid role"));
+  } else if (surface.role() == v1::Surface::ROLE_CALCULATION && exitance > 0) {
+    out.add(path + ".exitance_lm_per_m2",
+            absl::StrCat(num(exitance), " on a calculation surface, which cannot emit: must be 0"));
+  }
+}
+
+void check_surfaces(Violations& out, const v1::Scene& scene) {
+  if (scene.surfaces_size() > kMaxSurfaces) {
+    out.add("surfaces",
+            absl::StrCat("has ", scene.surfaces_size(), " surfaces, the limit is ", kMaxSurfaces));
+  }
+  int64_t faces = 0;
+  for (const v1::Surface& surface : scene.surfaces()) {
+    faces += surface.polygons_size() + face_count(surface.mesh());
+  }
+  if (faces > kMaxFaces) {
+    out.add("surfaces", absl::StrCat("have ", faces, " faces in all (polygons and mesh faces), ",
+                                     "the limit is ", kMaxFaces));
+  }
+  IdRegistry ids;
+  for (int i = 0; i < scene.surfaces_size(); ++i) {
+    const std::string path = absl::StrCat("surfaces[", i, "]");
+    ids.check(out, path + ".id", scene.surfaces(i).id(), "surfaces", i);
+    check_surface(out, path, scene.surfaces(i));
+  }
+}
+
+// Edges: finite, nonzero, within the coordinate limit.
+bool check_edge(Violations& out, const std::string& field, const v1::Vec3& edge) {
+  return check_direction(out, field, edge) && check_magnitude(out, field, edge);
+}
+
+void check_grid(Violations& out, const std::string& path, const v1::CalculationGrid& grid) {
+  check_position(out, path + ".origin", grid.origin());
+  const bool u_ok = check_edge(out, path + ".edge_u", grid.edge_u());
+  const bool v_ok = check_edge(out, path + ".edge_v", grid.edge_v());
+  if (u_ok && v_ok &&
+      norm(cross(unit(to_vec3(grid.edge_u())), unit(to_vec3(grid.edge_v())))) <= kParallelSine) {
+    out.add(path + ".edge_v", "is parallel to edge_u, the grid has no area");
+  }
+  if (grid.count_u() == 0) out.add(path + ".count_u", "is 0, must be >= 1");
+  if (grid.count_v() == 0) out.add(path + ".count_v", "is 0, must be >= 1");
+  check_direction(out, path + ".normal", grid.normal());
+}
+
+void check_points_and_grids(Violations& out, const v1::Scene& scene) {
+  if (scene.points_size() > kMaxPoints) {
+    out.add("points",
+            absl::StrCat("has ", scene.points_size(), " points, the limit is ", kMaxPoints));
+  }
+  IdRegistry ids;  // points and grids share one namespace
+  for (int i = 0; i < scene.points_size(); ++i) {
+    const v1::CalculationPoint& point = scene.points(i);
+    const std::string path = absl::StrCat("points[", i, "]");
+    ids.check(out, path + ".id", point.id(), "points", i);
+    check_position(out, path + ".position", point.position());
+    check_direction(out, path + ".normal", point.normal());
+  }
+  uint64_t grid_points = 0;  // saturating
+  for (int i = 0; i < scene.grids_size(); ++i) {
+    const v1::CalculationGrid& grid = scene.grids(i);
+    const std::string path = absl::StrCat("grids[", i, "]");
+    ids.check(out, path + ".id", grid.id(), "grids", i);
+    check_grid(out, path, grid);
+    const uint64_t count = uint64_t{grid.count_u()} * grid.count_v();
+    const uint64_t room = std::numeric_limits<uint64_t>::max() - grid_points;
+    grid_points = count > room ? std::numeric_limits<uint64_t>::max() : grid_points + count;
+  }
+  if (grid_points > static_cast<uint64_t>(kMaxGridPoints)) {
+    out.add("grids",
+            absl::StrCat("have ", grid_points, " points in all, the limit is ", kMaxGridPoints));
+  }
+}
+
+void check_budget_count(Violations& out, const std::string& field, int64_t value) {
+  if (value < 0) {
+    out.add(field, absl::StrCat(value, " is negative, must be >= 0 (0 means the default)"));
+  }
+}
+
+template <class Items>
+void check_output_ids(Violations& out, const std::string& field,
+                      const google::protobuf::RepeatedPtrField<std::string>& wanted,
+                      const Items& items, std::string_view what) {
+  std::unordered_set<std::string_view> ids;
+  for (const auto& item : items) ids.insert(item.id());
+  for (int k = 0; k < wanted.size(); ++k) {
+    if (!ids.contains(wanted[k])) {
+      out.add(absl::StrCat(field, "[", k, "]"),
+              absl::StrCat(quoted(wanted[k]), " is not the id of a ", std::string(what),
+                           " of the scene"));
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<FieldViolation> validate_scene(const v1::Scene& scene) {
+  Violations out;
+  check_surfaces(out, scene);
+  check_points_and_grids(out, scene);
+  return std::move(out).take();
+}
+
+std::vector<FieldViolation> validate_targets(const v1::Targets& targets, const v1::Scene& scene) {
+  Violations out;
+  if (targets.has_max_width_lux()) {
+    const double width = targets.max_width_lux();
+    if (check_finite(out, "max_width_lux", width) && !(width > 0)) {
+      out.add("max_width_lux", absl::StrCat(num(width), " is not positive, must be > 0"));
+    }
+  }
+  if (targets.has_max_relative_width()) {
+    const double width = targets.max_relative_width();
+    if (check_finite(out, "max_relative_width", width) && !(width > 0 && width <= 1)) {
+      out.add("max_relative_width", absl::StrCat(num(width), " is outside (0, 1]"));
+    }
+  }
+  if (!v1::Criterion_IsValid(targets.criterion())) {
+    out.add("criterion", absl::StrCat(targets.criterion(), " is not a valid criterion"));
+  }
+  const v1::Budget& budget = targets.budget();
+  check_budget_count(out, "budget.max_elements", budget.max_elements());
+  check_budget_count(out, "budget.max_links", budget.max_links());
+  if (check_finite(out, "budget.max_seconds", budget.max_seconds()) && budget.max_seconds() < 0) {
+    out.add("budget.max_seconds", absl::StrCat(num(budget.max_seconds()),
+                                               " is negative, must be >= 0 (0 means the default)"));
+  }
+  check_budget_count(out, "budget.max_memory_bytes", budget.max_memory_bytes());
+  const v1::Outputs& outputs = targets.outputs();
+  check_output_ids(out, "outputs.surfaces", outputs.surfaces(), scene.surfaces(), "surface");
+  check_output_ids(out, "outputs.points", outputs.points(), scene.points(), "calculation point");
+  check_output_ids(out, "outputs.grids", outputs.grids(), scene.grids(), "calculation grid");
+  return std::move(out).take();
+}
+
+}  // namespace luxbound::client

@@ -1,0 +1,76 @@
+// Bounded hierarchical radiosity: guaranteed illuminance ranges for a scene (MATH.md 4-5).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "luxbound/scene.h"
+
+namespace luxbound {
+
+// A guaranteed range [lower, upper] in lux (when `guaranteed` on its owner), with the
+// solver's best single estimate inside it.
+struct Range {
+  double lower = 0, upper = 0, estimate = 0;
+  double width() const { return upper - lower; }
+};
+
+struct PointResult {
+  std::string id;
+  Range illuminance_lux;
+  bool target_met = false;
+  bool guaranteed = true;
+};
+
+struct SurfaceResult {
+  std::string id;
+  double area_m2 = 0;
+  Range e_min_lux, e_avg_lux, e_max_lux, uniformity;
+  bool target_met = false;
+};
+
+struct GridResult {
+  std::string id;
+  std::vector<Range> cells;  // row-major, u fastest
+  Range e_min_lux, e_avg_lux, e_max_lux, uniformity;
+  bool target_met = false;
+};
+
+struct SolveStats {
+  int64_t elements = 0, links = 0, form_factor_evaluations = 0, shaft_tests = 0;
+  int refinement_rounds = 0;
+  double seconds_total = 0, seconds_refine = 0, seconds_iterate = 0;
+};
+
+struct SolveResult {
+  std::vector<PointResult> points;
+  std::vector<GridResult> grids;
+  std::vector<SurfaceResult> surfaces;
+  SolveStats stats;
+  bool all_targets_met = false;
+};
+
+struct Progress {
+  std::string phase;
+  int64_t elements = 0, links = 0;
+  double widest_range_lux = 0;
+  double fraction_met = 0;
+};
+
+struct SolveOptions {
+  std::function<void(const Progress&)> on_progress;  // called between rounds
+  const std::atomic<bool>* cancel = nullptr;         // checked between rounds
+  double min_element_size_m = 1e-3;                  // elements are not split below this diameter
+};
+
+// Errors: INVALID_ARGUMENT for scenes or targets the solver cannot take (with the field),
+// CANCELLED when `cancel` was set. Running out of budget is not an error: the result has
+// target_met = false where a target was missed, with the best guaranteed ranges so far.
+absl::StatusOr<SolveResult> solve(const Scene& scene, const Targets& targets,
+                                  const SolveOptions& options = {});
+
+}  // namespace luxbound

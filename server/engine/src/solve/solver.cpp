@@ -1,0 +1,647 @@
+// The solve driver (MATH.md 4-5): initial links, global lower/upper bound iterations, output
+// ranges, and target-driven refinement until the targets are met or the budget is spent.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <set>
+
+#include "absl/strings/str_cat.h"
+#include "luxbound/form_factor.h"
+#include "luxbound/form_factor_bounds.h"
+#include "luxbound/solve.h"
+#include "src/hierarchy/element_tree.h"
+#include "src/visibility/point_occlusion.h"
+#include "src/visibility/shaft.h"
+
+namespace luxbound {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Default accuracy when the targets give none: every range within 10% of its upper end.
+constexpr double kDefaultRelativeWidth = 0.1;
+constexpr int kMaxIterations = 2000;
+
+struct Link {
+  int receiver = -1;  // element index, or point index for point links
+  int source = -1;    // element index
+  double f_min = 0, f_max = 0, f_est = 0;
+  std::vector<int> candidates;  // occluder elements that may block it
+
+  static Link between(int receiver, int source) {
+    Link l;
+    l.receiver = receiver;
+    l.source = source;
+    return l;
+  }
+};
+
+struct OutputPoint {
+  std::string id;
+  Vec3 position, normal;
+  int grid = -1;  // index into scene.grids, or -1 for a calculation point
+};
+
+BoundMethod method_for(Criterion c) {
+  switch (c) {
+    case Criterion::kExhaustive:
+      return BoundMethod::kExhaustive;
+    case Criterion::kExhaustiveLinear:
+      return BoundMethod::kLinear;
+    case Criterion::kCertified:
+      return BoundMethod::kCertified;
+    case Criterion::kSimple:
+      return BoundMethod::kSimple;
+    case Criterion::kHanrahan:
+    case Criterion::kLischinskiSampled:
+      return BoundMethod::kLischinski;
+  }
+  return BoundMethod::kExhaustive;
+}
+
+// Largest sum of f_l B_l with f_min <= f <= f_max and sum f <= 1 (the true form factors from
+// one point to disjoint sources add up to at most 1): a fractional knapsack, filled greedily.
+double knapsack_upper(std::vector<std::pair<double, std::pair<double, double>>>& items) {
+  double total = 0, budget = 1;
+  for (const auto& [b, f] : items) {
+    total += f.first * b;
+    budget -= f.first;
+  }
+  std::sort(items.begin(), items.end(),
+            [](const auto& x, const auto& y) { return x.first > y.first; });
+  for (const auto& [b, f] : items) {
+    if (budget <= 0) break;
+    const double take = std::min(f.second - f.first, budget);
+    total += take * b;
+    budget -= take;
+  }
+  return total;
+}
+
+class Solver {
+ public:
+  Solver(const Scene& scene, const Targets& targets, const SolveOptions& options)
+      : scene_(scene),
+        targets_(targets),
+        options_(options),
+        tree_(scene),
+        method_(method_for(targets.criterion)),
+        guaranteed_(targets.criterion != Criterion::kHanrahan &&
+                    targets.criterion != Criterion::kLischinskiSampled) {}
+
+  absl::StatusOr<SolveResult> run();
+
+ private:
+  absl::Status select_outputs();
+  void link_initial();
+  void compute_link(Link& l, const std::vector<int>& parent_candidates, bool point);
+  void iterate_bounds();
+  double gathered_upper(const std::vector<const Link*>& links) const;
+  std::vector<const Link*> links_reaching(int leaf) const;
+  SolveResult results() const;
+  bool meets(const Range& r) const;
+  bool refine_round(const SolveResult& current, double& eps);
+  bool split_element_link(int index);
+  bool split_point_link(int index);
+  bool budget_left() const;
+
+  const Scene& scene_;
+  const Targets& targets_;
+  const SolveOptions& options_;
+  ElementTree tree_;
+  BoundMethod method_;
+  bool guaranteed_;
+  std::vector<OutputPoint> points_;
+  std::vector<int> wanted_surfaces_;
+  std::vector<bool> wanted_surface_;
+  std::vector<Link> links_, point_links_;
+  std::vector<std::vector<int>> links_into_;      // per element, indices into links_
+  std::vector<std::vector<int>> links_of_point_;  // per point, indices into point_links_
+  std::vector<int> occluders_;                    // root elements that block light
+  SolveStats stats_;
+  Clock::time_point start_ = Clock::now();
+};
+
+absl::Status Solver::select_outputs() {
+  const Outputs& o = targets_.outputs;
+  const bool defaults = o.surfaces.empty() && o.points.empty() && o.grids.empty();
+  std::map<std::string, int> point_ids, grid_ids, surface_ids;
+  for (int i = 0; i < static_cast<int>(scene_.points.size()); ++i)
+    point_ids[scene_.points[i].id] = i;
+  for (int i = 0; i < static_cast<int>(scene_.grids.size()); ++i) grid_ids[scene_.grids[i].id] = i;
+  for (int i = 0; i < static_cast<int>(scene_.surfaces.size()); ++i)
+    surface_ids[scene_.surfaces[i].id] = i;
+  std::vector<int> pts, grids;
+  if (defaults) {
+    pts.resize(scene_.points.size());
+    std::iota(pts.begin(), pts.end(), 0);
+    grids.resize(scene_.grids.size());
+    std::iota(grids.begin(), grids.end(), 0);
+    if (pts.empty() && grids.empty()) {
+      wanted_surfaces_.resize(scene_.surfaces.size());
+      std::iota(wanted_surfaces_.begin(), wanted_surfaces_.end(), 0);
+    }
+  }
+  auto lookup = [](const std::map<std::string, int>& ids, const std::vector<std::string>& names,
+                   const char* field, std::vector<int>& out) -> absl::Status {
+    for (size_t i = 0; i < names.size(); ++i) {
+      auto it = ids.find(names[i]);
+      if (it == ids.end()) {
+        return absl::InvalidArgumentError(
+            absl::StrCat("targets.outputs.", field, "[", i, "]: no such id \"", names[i], "\""));
+      }
+      out.push_back(it->second);
+    }
+    return absl::OkStatus();
+  };
+  if (auto s = lookup(point_ids, o.points, "points", pts); !s.ok()) return s;
+  if (auto s = lookup(grid_ids, o.grids, "grids", grids); !s.ok()) return s;
+  if (auto s = lookup(surface_ids, o.surfaces, "surfaces", wanted_surfaces_); !s.ok()) return s;
+  for (int p : pts) {
+    const CalculationPoint& c = scene_.points[p];
+    points_.push_back({c.id, c.position, c.normal, -1});
+  }
+  for (int g : grids) {
+    const CalculationGrid& grid = scene_.grids[g];
+    for (int j = 0; j < grid.count_v; ++j) {
+      for (int i = 0; i < grid.count_u; ++i) {
+        const Vec3 p = grid.origin + grid.edge_u * ((i + 0.5) / grid.count_u) +
+                       grid.edge_v * ((j + 0.5) / grid.count_v);
+        points_.push_back({absl::StrCat(grid.id, "[", i, ",", j, "]"), p, grid.normal, g});
+      }
+    }
+  }
+  wanted_surface_.assign(scene_.surfaces.size(), false);
+  for (int s : wanted_surfaces_) wanted_surface_[s] = true;
+  return absl::OkStatus();
+}
+
+void Solver::compute_link(Link& l, const std::vector<int>& parent_candidates, bool point) {
+  const Element& src = tree_.elements()[l.source];
+  std::span<const Vec3> receiver_shape;
+  Vec3 at, normal;
+  int receiver_polygon = -1;
+  if (point) {
+    at = points_[l.receiver].position;
+    normal = points_[l.receiver].normal;
+    receiver_shape = std::span<const Vec3>(&points_[l.receiver].position, 1);
+  } else {
+    const Element& r = tree_.elements()[l.receiver];
+    receiver_shape = r.poly.vertices;
+    receiver_polygon = r.root_polygon;
+  }
+  for (int o : parent_candidates) {
+    const Element& occ = tree_.elements()[o];
+    if (occ.root_polygon == src.root_polygon || occ.root_polygon == receiver_polygon) continue;
+    ++stats_.shaft_tests;
+    if (!separated_from_shaft(receiver_shape, src.poly.vertices, occ.poly.vertices,
+                              occ.poly.normal)) {
+      l.candidates.push_back(o);
+    }
+  }
+  ++stats_.form_factor_evaluations;
+  if (point) {
+    const PointFormFactor f = point_form_factor(at, normal, src.poly, Derivatives::kNone);
+    if (f.singular) {
+      l.f_min = 0;
+      l.f_max = 1;
+      l.f_est = f.F;
+      return;
+    }
+    // From a point, each candidate's shadow on the source is exact (point_occlusion.h).
+    std::vector<std::pair<int, const ConvexPolygon*>> occluders;
+    for (int o : l.candidates) occluders.push_back({o, &tree_.elements()[o].poly});
+    const PointVisibility v = point_visibility(at, normal, src.poly, f.F, f.abs_error, occluders);
+    l.f_min = v.f_min;
+    l.f_max = v.f_max;
+    l.f_est = l.candidates.empty() ? f.F : (v.f_min + v.f_max) / 2;
+    l.candidates = v.blocking;
+    return;
+  }
+  const Element& r = tree_.elements()[l.receiver];
+  const auto b = form_factor_bounds(r.poly, src.poly, method_);
+  l.f_min = b.ok() ? b->min : 0;
+  l.f_max = b.ok() ? b->max : 1;
+  l.f_est = std::clamp(point_form_factor(r.centre, r.poly.normal, src.poly, Derivatives::kNone).F,
+                       l.f_min, l.f_max);
+  if (!l.candidates.empty()) {
+    // Possibly partly hidden: only the unoccluded upper bound survives. (Minimal and maximal
+    // emitters, MATH.md 3.2-3.4, would tighten this.)
+    l.f_min = 0;
+    l.f_est *= 0.5;
+  }
+}
+
+void Solver::link_initial() {
+  auto& el = tree_.elements();
+  for (int r : tree_.roots())
+    if (el[r].is_occluder) occluders_.push_back(r);
+  links_into_.assign(el.size(), {});
+  for (int r : tree_.roots()) {
+    for (int s : tree_.roots()) {
+      if (!el[s].is_source || el[r].root_polygon == el[s].root_polygon) continue;
+      const bool receives_usefully = el[r].is_source || wanted_surface_[el[r].surface];
+      if (!receives_usefully) continue;
+      Link l = Link::between(r, s);
+      compute_link(l, occluders_, false);
+      if (l.f_max <= 0) continue;
+      links_into_[r].push_back(static_cast<int>(links_.size()));
+      links_.push_back(std::move(l));
+    }
+  }
+  links_of_point_.assign(points_.size(), {});
+  for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
+    for (int s : tree_.roots()) {
+      if (!el[s].is_source) continue;
+      Link l = Link::between(p, s);
+      compute_link(l, occluders_, true);
+      if (l.f_max <= 0) continue;
+      links_of_point_[p].push_back(static_cast<int>(point_links_.size()));
+      point_links_.push_back(std::move(l));
+    }
+  }
+}
+
+std::vector<const Link*> Solver::links_reaching(int leaf) const {
+  std::vector<const Link*> out;
+  for (int e = leaf; e >= 0; e = tree_.elements()[e].parent)
+    for (int l : links_into_[e]) out.push_back(&links_[l]);
+  return out;
+}
+
+double Solver::gathered_upper(const std::vector<const Link*>& links) const {
+  std::vector<std::pair<double, std::pair<double, double>>> items;
+  for (const Link* l : links)
+    items.push_back({tree_.elements()[l->source].b_max, {l->f_min, l->f_max}});
+  return knapsack_upper(items);
+}
+
+void Solver::iterate_bounds() {
+  auto& el = tree_.elements();
+  const auto t0 = Clock::now();
+  double e_max = 0, rho_max = 0;
+  for (const Surface& s : scene_.surfaces) {
+    if (s.role != SurfaceRole::kNormal) continue;
+    e_max = std::max(e_max, s.exitance_lm_per_m2);
+    rho_max = std::max(rho_max, s.reflectance);
+  }
+  const double b_ceiling = e_max / (1 - rho_max);  // sup of B over the scene (MATH.md 4)
+  std::vector<int> leaves;
+  for (int i = 0; i < static_cast<int>(el.size()); ++i)
+    if (el[i].leaf()) leaves.push_back(i);
+  std::vector<std::vector<const Link*>> gathered(leaves.size());
+  for (size_t k = 0; k < leaves.size(); ++k) gathered[k] = links_reaching(leaves[k]);
+  // Interior elements in child-before-parent order for the pulls.
+  std::vector<int> interior;
+  for (int i = static_cast<int>(el.size()) - 1; i >= 0; --i)
+    if (!el[i].leaf()) interior.push_back(i);
+  auto pull = [&] {
+    for (int i : interior) {
+      Element& e = el[i];
+      double lo = std::numeric_limits<double>::infinity(), hi = 0, est = 0, area = 0;
+      for (int c = e.first_child; c < e.first_child + 4; ++c) {
+        lo = std::min(lo, el[c].b_min);
+        hi = std::max(hi, el[c].b_max);
+        est += el[c].b_est * el[c].poly.area;
+        area += el[c].poly.area;
+      }
+      e.b_min = lo;
+      e.b_max = hi;
+      e.b_est = est / area;
+    }
+  };
+  for (Element& e : el) {  // first pass, or elements new since the last round
+    const Surface& s = scene_.surfaces[e.surface];
+    const double emit = s.role == SurfaceRole::kNormal ? s.exitance_lm_per_m2 : 0;
+    e.b_min = std::max(e.b_min, emit);
+    if (e.b_max <= 0 || e.b_max > emit + s.reflectance * b_ceiling)
+      e.b_max = emit + s.reflectance * b_ceiling;
+  }
+  for (int it = 0; it < kMaxIterations; ++it) {
+    double change = 0, scale = 1e-300;
+    for (size_t k = 0; k < leaves.size(); ++k) {
+      Element& e = el[leaves[k]];
+      const Surface& s = scene_.surfaces[e.surface];
+      double h_min = 0, h_est = 0;
+      for (const Link* l : gathered[k]) {
+        h_min += l->f_min * el[l->source].b_min;
+        h_est += l->f_est * el[l->source].b_est;
+      }
+      const double h_max = gathered_upper(gathered[k]);
+      e.h_min = h_min;
+      e.h_max = std::max(h_min, h_max);
+      e.h_est = std::clamp(h_est, e.h_min, e.h_max);
+      if (s.role != SurfaceRole::kNormal) continue;
+      const double emit = s.exitance_lm_per_m2;
+      // Lower bounds only grow and upper bounds only shrink: each iterate stays valid.
+      const double lo = std::max(e.b_min, emit + s.reflectance * e.h_min);
+      const double hi = std::min(e.b_max, emit + s.reflectance * e.h_max);
+      change = std::max({change, lo - e.b_min, e.b_max - hi});
+      scale = std::max(scale, hi);
+      e.b_min = lo;
+      e.b_max = std::max(lo, hi);
+      e.b_est = std::clamp(emit + s.reflectance * e.h_est, e.b_min, e.b_max);
+    }
+    pull();
+    if (change <= 1e-12 * scale) break;
+  }
+  stats_.seconds_iterate += std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+bool Solver::meets(const Range& r) const {
+  const double w = r.width();
+  const bool has_abs = targets_.max_width_lux.has_value();
+  const bool has_rel = targets_.max_relative_width.has_value();
+  if (has_abs && w > *targets_.max_width_lux) return false;
+  const double rel =
+      has_rel ? *targets_.max_relative_width : (has_abs ? 1e300 : kDefaultRelativeWidth);
+  return w <= rel * r.upper;
+}
+
+Range ratio_range(const Range& num, const Range& den) {
+  Range r;
+  r.lower = den.upper > 0 ? num.lower / den.upper : 0;
+  r.upper = den.lower > 0 ? num.upper / den.lower : 1;
+  r.upper = std::min(r.upper, 1.0);  // E_min <= E_avg
+  r.estimate = den.estimate > 0 ? std::clamp(num.estimate / den.estimate, r.lower, r.upper) : 0;
+  return r;
+}
+
+SolveResult Solver::results() const {
+  const auto& el = tree_.elements();
+  SolveResult out;
+  std::vector<Range> point_ranges(points_.size());
+  for (size_t p = 0; p < points_.size(); ++p) {
+    std::vector<std::pair<double, std::pair<double, double>>> items;
+    Range r;
+    for (int li : links_of_point_[p]) {
+      const Link& l = point_links_[li];
+      const Element& s = el[l.source];
+      r.lower += l.f_min * s.b_min;
+      r.estimate += l.f_est * s.b_est;
+      items.push_back({s.b_max, {l.f_min, l.f_max}});
+    }
+    r.upper = std::max(r.lower, knapsack_upper(items));
+    r.estimate = std::clamp(r.estimate, r.lower, r.upper);
+    point_ranges[p] = r;
+  }
+  auto summarize = [&](const std::vector<std::pair<Range, double>>& parts, Range& e_min,
+                       Range& e_avg, Range& e_max, Range& u0) {
+    double area = 0;
+    e_min = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+             std::numeric_limits<double>::infinity()};
+    e_max = {0, 0, 0};
+    e_avg = {0, 0, 0};
+    for (const auto& [r, a] : parts) {
+      e_min = {std::min(e_min.lower, r.lower), std::min(e_min.upper, r.upper),
+               std::min(e_min.estimate, r.estimate)};
+      e_max = {std::max(e_max.lower, r.lower), std::max(e_max.upper, r.upper),
+               std::max(e_max.estimate, r.estimate)};
+      e_avg = {e_avg.lower + a * r.lower, e_avg.upper + a * r.upper,
+               e_avg.estimate + a * r.estimate};
+      area += a;
+    }
+    if (parts.empty()) e_min = {0, 0, 0};
+    if (area > 0) e_avg = {e_avg.lower / area, e_avg.upper / area, e_avg.estimate / area};
+    u0 = ratio_range(e_min, e_avg);
+  };
+  bool all_met = true;
+  for (size_t p = 0; p < points_.size(); ++p) {
+    if (points_[p].grid >= 0) continue;
+    const bool met = meets(point_ranges[p]);
+    all_met &= met;
+    out.points.push_back({points_[p].id, point_ranges[p], met, guaranteed_});
+  }
+  std::map<int, GridResult> grids;
+  std::map<int, std::vector<std::pair<Range, double>>> grid_parts;
+  for (size_t p = 0; p < points_.size(); ++p) {
+    if (points_[p].grid < 0) continue;
+    grids[points_[p].grid].cells.push_back(point_ranges[p]);
+    grid_parts[points_[p].grid].push_back({point_ranges[p], 1.0});
+  }
+  for (auto& [g, gr] : grids) {
+    gr.id = scene_.grids[g].id;
+    summarize(grid_parts[g], gr.e_min_lux, gr.e_avg_lux, gr.e_max_lux, gr.uniformity);
+    gr.target_met =
+        std::all_of(gr.cells.begin(), gr.cells.end(), [&](const Range& r) { return meets(r); });
+    all_met &= gr.target_met;
+    out.grids.push_back(std::move(gr));
+  }
+  for (int s : wanted_surfaces_) {
+    SurfaceResult sr;
+    sr.id = scene_.surfaces[s].id;
+    std::vector<std::pair<Range, double>> parts;
+    for (const Element& e : el) {
+      if (e.surface != s || !e.leaf()) continue;
+      parts.push_back({{e.h_min, e.h_max, e.h_est}, e.poly.area});
+      sr.area_m2 += e.poly.area;
+    }
+    summarize(parts, sr.e_min_lux, sr.e_avg_lux, sr.e_max_lux, sr.uniformity);
+    sr.target_met = meets(sr.e_min_lux) && meets(sr.e_avg_lux) && meets(sr.e_max_lux);
+    all_met &= sr.target_met;
+    out.surfaces.push_back(std::move(sr));
+  }
+  out.all_targets_met = all_met;
+  out.stats = stats_;
+  out.stats.elements = static_cast<int64_t>(el.size());
+  out.stats.links = static_cast<int64_t>(links_.size() + point_links_.size());
+  return out;
+}
+
+bool Solver::budget_left() const {
+  const Budget& b = targets_.budget;
+  const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+  return static_cast<int64_t>(tree_.elements().size()) < b.max_elements &&
+         static_cast<int64_t>(links_.size() + point_links_.size()) < b.max_links &&
+         seconds < b.max_seconds;
+}
+
+bool Solver::split_point_link(int index) {
+  const int source = point_links_[index].source;
+  auto& el = tree_.elements();
+  if (el[source].leaf()) {
+    if (el[source].poly.diameter < options_.min_element_size_m || !tree_.subdivide(source))
+      return false;
+    links_into_.resize(el.size());
+  }
+  const Link parent = point_links_[index];
+  const int first = tree_.elements()[source].first_child;
+  for (int c = 0; c < 4; ++c) {
+    Link l = Link::between(parent.receiver, first + c);
+    compute_link(l, parent.candidates, true);
+    if (c == 0) {
+      point_links_[index] = std::move(l);
+    } else {
+      links_of_point_[parent.receiver].push_back(static_cast<int>(point_links_.size()));
+      point_links_.push_back(std::move(l));
+    }
+  }
+  return true;
+}
+
+bool Solver::split_element_link(int index) {
+  auto& el = tree_.elements();
+  const Link parent = links_[index];
+  const Element& r = el[parent.receiver];
+  const Element& s = el[parent.source];
+  // Split the larger side (MATH.md 4), unless it is already at the minimum size.
+  const double min_size = options_.min_element_size_m;
+  const bool r_ok = r.poly.diameter >= min_size, s_ok = s.poly.diameter >= min_size;
+  const bool split_receiver = r_ok && (!s_ok || r.poly.area >= s.poly.area);
+  if (!r_ok && !s_ok) return false;
+  const int side = split_receiver ? parent.receiver : parent.source;
+  if (el[side].leaf() && !tree_.subdivide(side)) return false;
+  links_into_.resize(tree_.elements().size());
+  const int first = tree_.elements()[side].first_child;
+  // Remove the parent link from its receiver's list; the children take its place.
+  auto& list = links_into_[parent.receiver];
+  list.erase(std::remove(list.begin(), list.end(), index), list.end());
+  bool reused = false;
+  for (int c = 0; c < 4; ++c) {
+    Link l = split_receiver ? Link::between(first + c, parent.source)
+                            : Link::between(parent.receiver, first + c);
+    compute_link(l, parent.candidates, false);
+    int slot;
+    if (!reused) {
+      slot = index;
+      links_[index] = std::move(l);
+      reused = true;
+    } else {
+      slot = static_cast<int>(links_.size());
+      links_.push_back(std::move(l));
+    }
+    links_into_[links_[slot].receiver].push_back(slot);
+  }
+  return true;
+}
+
+// One round of refinement where a requested answer is still too uncertain. Point links are
+// split when their own uncertainty is a large share of the point's; element links when the
+// energy they leave uncertain, A_r (Fmax Bmax - Fmin Bmin), exceeds eps (MATH.md 4), only for
+// receivers that matter (sources, whose bounds feed every answer, and requested surfaces).
+bool Solver::refine_round(const SolveResult& current, double& eps) {
+  const auto& el = tree_.elements();
+  const auto t0 = Clock::now();
+  bool any = false;
+  std::set<std::string> unmet_points;
+  for (const PointResult& p : current.points)
+    if (!p.target_met) unmet_points.insert(p.id);
+  std::set<int> unmet_grids;
+  for (size_t g = 0; g < current.grids.size(); ++g)
+    if (!current.grids[g].target_met) unmet_grids.insert(static_cast<int>(g));
+  std::set<std::string> unmet_grid_ids;
+  for (int g : unmet_grids) unmet_grid_ids.insert(current.grids[g].id);
+  const size_t point_links_before = point_links_.size();
+  for (size_t p = 0; p < points_.size(); ++p) {
+    const bool unmet = points_[p].grid < 0
+                           ? unmet_points.count(points_[p].id) > 0
+                           : unmet_grid_ids.count(scene_.grids[points_[p].grid].id) > 0;
+    if (!unmet) continue;
+    double worst = 0;
+    std::vector<std::pair<double, int>> u;
+    for (int li : links_of_point_[p]) {
+      if (li >= static_cast<int>(point_links_before)) continue;
+      const Link& l = point_links_[li];
+      const double unc = l.f_max * el[l.source].b_max - l.f_min * el[l.source].b_min;
+      worst = std::max(worst, unc);
+      u.push_back({unc, li});
+    }
+    for (auto [unc, li] : u)
+      if (unc >= 0.25 * worst && unc > 0 && budget_left()) any |= split_point_link(li);
+  }
+  double largest = 0;
+  std::vector<std::pair<double, int>> candidates;
+  for (size_t i = 0; i < links_.size(); ++i) {
+    const Link& l = links_[i];
+    const double unc =
+        el[l.receiver].poly.area * (l.f_max * el[l.source].b_max - l.f_min * el[l.source].b_min);
+    largest = std::max(largest, unc);
+    candidates.push_back({unc, static_cast<int>(i)});
+  }
+  if (eps <= 0 || eps > largest) eps = largest / 2;
+  for (auto [unc, i] : candidates)
+    if (unc > eps && budget_left()) any |= split_element_link(i);
+  eps /= 2;
+  stats_.seconds_refine += std::chrono::duration<double>(Clock::now() - t0).count();
+  return any;
+}
+
+absl::StatusOr<SolveResult> Solver::run() {
+  if (auto s = select_outputs(); !s.ok()) return s;
+  link_initial();
+  double eps = 0;
+  SolveResult current;
+  for (int round = 0;; ++round) {
+    iterate_bounds();
+    current = results();
+    current.stats.refinement_rounds = round;
+    double widest = 0;
+    int met = 0, total = 0;
+    for (const auto& p : current.points) {
+      widest = std::max(widest, p.illuminance_lux.width());
+      met += p.target_met;
+      ++total;
+    }
+    for (const auto& g : current.grids) {
+      for (const auto& c : g.cells) widest = std::max(widest, c.width());
+      met += g.target_met;
+      ++total;
+    }
+    for (const auto& s : current.surfaces) {
+      widest = std::max(widest, s.e_avg_lux.width());
+      met += s.target_met;
+      ++total;
+    }
+    if (options_.on_progress) {
+      options_.on_progress({round == 0 ? "linking" : "refining", current.stats.elements,
+                            current.stats.links, widest, total ? double(met) / total : 1.0});
+    }
+    if (options_.cancel && options_.cancel->load()) return absl::CancelledError("solve cancelled");
+    if (current.all_targets_met || !budget_left()) break;
+    if (!refine_round(current, eps)) break;
+  }
+  current.stats.seconds_total = std::chrono::duration<double>(Clock::now() - start_).count();
+  return current;
+}
+
+absl::Status validate(const Scene& scene, const Targets& targets) {
+  auto bad = [](const std::string& field, const std::string& why) {
+    return absl::InvalidArgumentError(absl::StrCat(field, ": ", why));
+  };
+  std::set<std::string> ids;
+  for (size_t i = 0; i < scene.surfaces.size(); ++i) {
+    const Surface& s = scene.surfaces[i];
+    const std::string f = absl::StrCat("surfaces[", i, "]");
+    if (!ids.insert(s.id).second) return bad(f + ".id", "duplicate id \"" + s.id + "\"");
+    if (!(s.reflectance >= 0 && s.reflectance < 1))
+      return bad(f + ".reflectance", absl::StrCat(s.reflectance, " is outside [0, 1)"));
+    if (!(s.exitance_lm_per_m2 >= 0 && std::isfinite(s.exitance_lm_per_m2)))
+      return bad(f + ".exitance_lm_per_m2", absl::StrCat(s.exitance_lm_per_m2, " is not >= 0"));
+    if (s.polygons.empty()) return bad(f + ".polygons", "no polygons");
+  }
+  for (size_t i = 0; i < scene.grids.size(); ++i) {
+    const CalculationGrid& g = scene.grids[i];
+    if (g.count_u < 1 || g.count_v < 1)
+      return bad(absl::StrCat("grids[", i, "]"), "counts must be >= 1");
+  }
+  if (targets.max_width_lux && !(*targets.max_width_lux > 0))
+    return bad("targets.max_width_lux", "must be > 0");
+  if (targets.max_relative_width &&
+      !(*targets.max_relative_width > 0 && *targets.max_relative_width <= 1))
+    return bad("targets.max_relative_width", "must be in (0, 1]");
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::StatusOr<SolveResult> solve(const Scene& scene, const Targets& targets,
+                                  const SolveOptions& options) {
+  if (auto s = validate(scene, targets); !s.ok()) return s;
+  Solver solver(scene, targets, options);
+  return solver.run();
+}
+
+}  // namespace luxbound

@@ -1,0 +1,182 @@
+// validate_scene and validate_targets: every problem at once, each with its exact field path.
+#include "client/scene_validation.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "client/scene_json.h"
+#include "client/scene_limits.h"
+
+namespace luxbound::client {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::IsEmpty;
+using ::testing::SizeIs;
+
+const std::string kCornell = LUXBOUND_SHARED_DIR "/scenes/cornell/scene.json";
+
+std::vector<std::string> lines(const std::vector<FieldViolation>& violations) {
+  std::vector<std::string> out;
+  for (const FieldViolation& v : violations) out.push_back(to_string(v));
+  return out;
+}
+
+v1::Scene parse(const std::string& json) {
+  absl::StatusOr<v1::Scene> scene = scene_from_json(json);
+  EXPECT_TRUE(scene.ok()) << scene.status();
+  return scene.value_or(v1::Scene{});
+}
+
+TEST(ValidateScene, CornellReferenceSceneIsValid) {
+  const absl::StatusOr<v1::Scene> scene = scene_from_file(kCornell);
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  EXPECT_THAT(lines(validate_scene(*scene)), IsEmpty());
+}
+
+TEST(ValidateScene, EmptySceneAndSceneWithoutLuminaireAreValid) {
+  EXPECT_THAT(lines(validate_scene(v1::Scene{})), IsEmpty());
+  const v1::Scene dark = parse(R"({
+    "surfaces": [{"id": "floor", "reflectance": 0.5,
+                  "polygons": [{"vertices": [{}, {"x": 1}, {"x": 1, "y": 1}, {"y": 1}]}]},
+                 {"id": "tiles", "role": "ROLE_CALCULATION",
+                  "mesh": {"vertices": [{}, {"x": 1}, {"x": 1, "y": 1}, {"y": 1}],
+                           "indices": [0, 1, 2, 3], "face_size": 4}}],
+    "points": [{"id": "p", "position": {"z": 0.8}, "normal": {"z": 2}}],
+    "grids": [{"id": "g", "edge_u": {"x": 1}, "edge_v": {"x": 1, "y": 1}, "count_u": 1000,
+               "count_v": 1000, "normal": {"z": -1}}]})");
+  EXPECT_THAT(lines(validate_scene(dark)), IsEmpty());
+}
+
+// One violation per problem, in field order, with exact paths and reasons.
+TEST(ValidateScene, ReportsEveryProblemWithItsFieldPath) {
+  const v1::Scene scene = parse(R"({
+    "surfaces": [
+      {"id": "floor", "reflectance": 1.2,
+       "polygons": [{"vertices": [{}, {"x": "Infinity"}, {"x": 1, "y": 1}]}]},
+      {"id": "floor", "exitance_lm_per_m2": -5,
+       "polygons": [{"vertices": [{}, {"x": 1}, {"x": 0.2, "y": 0.2}, {"y": 1}]}]},
+      {"id": "", "role": 7},
+      {"id": "tris",
+       "mesh": {"vertices": [{}, {"x": 1}, {"y": 1}, {"z": "NaN"}],
+                "indices": [0, 1, 2, 0, 2, 9, 1]}},
+      {"id": "quads",
+       "mesh": {"vertices": [{}, {"x": 1}, {"x": 0.2, "y": 0.2}, {"y": 1}],
+                "indices": [0, 1, 2, 3], "face_size": 4}},
+      {"id": "plane", "role": "ROLE_CALCULATION", "exitance_lm_per_m2": 10,
+       "polygons": [{"vertices": [{}, {"x": 1}, {"x": 1, "y": 1}, {"y": 1}]}]},
+      {"id": "pentagons", "mesh": {"vertices": [{}], "face_size": 5}}
+    ],
+    "points": [
+      {"id": "p", "position": {"z": 1}},
+      {"id": "g", "normal": {"z": 1}},
+      {"id": "far", "position": {"x": 2e9}, "normal": {"z": 1}}
+    ],
+    "grids": [
+      {"id": "g", "edge_u": {"x": 1}, "edge_v": {"x": 2}, "count_v": 3, "normal": {"z": 1}},
+      {"id": "big", "edge_u": {"x": 1}, "edge_v": {"y": 1}, "count_u": 1001, "count_v": 1000,
+       "normal": {"z": 1}}
+    ]})");
+  EXPECT_THAT(
+      lines(validate_scene(scene)),
+      ElementsAre(
+          "surfaces[0].polygons[0].vertices[1].x: Infinity is not a finite number",
+          "surfaces[0].reflectance: 1.2 is outside [0, 1)",
+          "surfaces[1].id: \"floor\" is also the id of surfaces[0]",
+          "surfaces[1].polygons[0]: vertex 2 is reflex, the polygon is not convex",
+          "surfaces[1].exitance_lm_per_m2: -5 is negative, must be >= 0",
+          "surfaces[2].id: is empty, an id is required",
+          "surfaces[2]: has no geometry: neither polygons nor mesh faces",
+          "surfaces[2].role: 7 is not a valid role",
+          "surfaces[3].mesh.vertices[3].z: NaN is not a finite number",
+          "surfaces[3].mesh.indices: has 7 entries, not a multiple of the face size 3",
+          "surfaces[3].mesh.indices[5]: 9 is out of range: the mesh has 4 vertices",
+          "surfaces[4].mesh: face 0 (indices[0..3]): vertex 2 is reflex, the polygon is not convex",
+          "surfaces[5].exitance_lm_per_m2: 10 on a calculation surface, which cannot emit: must "
+          "be 0",
+          "surfaces[6].mesh.face_size: 5 is not 3 or 4 (0 means 3)",
+          "surfaces[6]: has no geometry: neither polygons nor mesh faces",
+          "points[0].normal: is zero (or missing), must be a nonzero vector",
+          "points[2].position: has a coordinate of magnitude 2e+09 m, over the limit of 1e+09 m",
+          "grids[0].id: \"g\" is also the id of points[1]",
+          "grids[0].edge_v: is parallel to edge_u, the grid has no area",
+          "grids[0].count_u: is 0, must be >= 1",
+          "grids: have 1001000 points in all, the limit is 1000000"));
+}
+
+TEST(ValidateScene, PolygonMessagesComeFromTheEngineWithThePathPrefixed) {
+  const v1::Scene scene = parse(R"({"surfaces": [{"id": "a", "polygons": [
+      {"vertices": [{}, {"x": 1}, {"x": 1, "y": 1}, {"y": 1}]},
+      {"vertices": [{}, {"x": 1}]},
+      {"vertices": [{}, {"x": 1}, {"x": 2}]}]}]})");
+  EXPECT_THAT(lines(validate_scene(scene)),
+              ElementsAre("surfaces[0].polygons[1]: has 2 vertices, needs at least 3",
+                          "surfaces[0].polygons[2]: has zero area (its vertices are collinear)"));
+}
+
+TEST(ValidateScene, IdsLongerThanTheLimitAreRejected) {
+  v1::Scene scene;
+  scene.add_points()->set_id(std::string(kMaxIdLength, 'a'));
+  scene.mutable_points(0)->mutable_normal()->set_z(1);
+  scene.add_points()->set_id(std::string(kMaxIdLength + 1, 'b'));
+  scene.mutable_points(1)->mutable_normal()->set_z(1);
+  scene.add_points()->set_id(std::string(kMaxIdLength, 'a'));
+  scene.mutable_points(2)->mutable_normal()->set_z(1);
+  EXPECT_THAT(lines(validate_scene(scene)),
+              ElementsAre("points[1].id: has 129 characters, the limit is 128",
+                          "points[2].id: \"" + std::string(kMaxIdLength, 'a') +
+                              "\" is also the id of points[0]"));
+}
+
+TEST(ValidateScene, ListsAtMostTheLimitThenCountsTheRest) {
+  v1::Scene scene;
+  for (int i = 0; i < 1500; ++i) scene.add_surfaces();  // no id, no geometry: 2 problems each
+  const std::vector<FieldViolation> violations = validate_scene(scene);
+  ASSERT_THAT(violations, SizeIs(kMaxViolations + 1));
+  EXPECT_EQ(to_string(violations.back()), "and 2000 more problems not listed");
+}
+
+TEST(ValidateTargets, DefaultTargetsAreValid) {
+  EXPECT_THAT(lines(validate_targets(v1::Targets{}, v1::Scene{})), IsEmpty());
+}
+
+TEST(ValidateTargets, ReportsEveryProblem) {
+  const v1::Scene scene = parse(R"({
+    "surfaces": [{"id": "floor", "polygons": [{"vertices": [{}, {"x": 1}, {"y": 1}]}]}],
+    "points": [{"id": "p", "normal": {"z": 1}}]})");
+  v1::Targets targets;
+  targets.set_max_width_lux(-1);
+  targets.set_max_relative_width(1.5);
+  targets.set_criterion(static_cast<v1::Criterion>(42));
+  targets.mutable_budget()->set_max_elements(-1);
+  targets.mutable_budget()->set_max_seconds(std::nan(""));
+  targets.mutable_budget()->set_max_memory_bytes(-8);
+  targets.mutable_outputs()->add_surfaces("floor");
+  targets.mutable_outputs()->add_points("p");
+  targets.mutable_outputs()->add_points("nope");
+  targets.mutable_outputs()->add_grids("p");
+  EXPECT_THAT(
+      lines(validate_targets(targets, scene)),
+      ElementsAre("max_width_lux: -1 is not positive, must be > 0",
+                  "max_relative_width: 1.5 is outside (0, 1]",
+                  "criterion: 42 is not a valid criterion",
+                  "budget.max_elements: -1 is negative, must be >= 0 (0 means the default)",
+                  "budget.max_seconds: NaN is not a finite number",
+                  "budget.max_memory_bytes: -8 is negative, must be >= 0 (0 means the default)",
+                  "outputs.points[1]: \"nope\" is not the id of a calculation point of the scene",
+                  "outputs.grids[0]: \"p\" is not the id of a calculation grid of the scene"));
+}
+
+TEST(ValidateTargets, ZeroWidthIsInvalidAndOneIsTheLargestRelativeWidth) {
+  v1::Targets targets;
+  targets.set_max_width_lux(0);
+  targets.set_max_relative_width(1);
+  EXPECT_THAT(lines(validate_targets(targets, v1::Scene{})),
+              ElementsAre("max_width_lux: 0 is not positive, must be > 0"));
+}
+
+}  // namespace
+}  // namespace luxbound::client

@@ -1,0 +1,87 @@
+// The reference scene of ../shared/scenes/cornell: luxbound's ranges against values computed
+// independently (exact direct light; Radiance for the interreflections).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "client/scene_conversion.h"
+#include "client/scene_json.h"
+#include "luxbound/solve.h"
+
+namespace luxbound {
+namespace {
+
+struct Reference {
+  double direct, total, total_uncertainty;
+};
+
+std::map<std::string, Reference> read_reference(const std::string& path) {
+  std::ifstream in(path);
+  std::map<std::string, Reference> out;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string id, a, b, c;
+    std::getline(ss, id, ',');
+    std::getline(ss, a, ',');
+    std::getline(ss, b, ',');
+    std::getline(ss, c, ',');
+    out[id] = {std::stod(a), std::stod(b), std::stod(c)};
+  }
+  return out;
+}
+
+class CornellReference : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string dir = std::string(LUXBOUND_SHARED_DIR) + "/scenes/cornell/";
+    auto proto = client::scene_from_file(dir + "scene.json");
+    ASSERT_TRUE(proto.ok()) << proto.status();
+    auto scene = client::to_engine_scene(*proto);
+    ASSERT_TRUE(scene.ok()) << scene.status();
+    scene_ = *scene;
+    reference_ = read_reference(dir + "reference.csv");
+    ASSERT_EQ(reference_.size(), scene_.points.size());
+  }
+
+  SolveResult solve_with_budget(const Scene& scene) {
+    Targets t;
+    t.max_relative_width = 0.02;
+    t.budget.max_elements = 4000;
+    auto r = solve(scene, t);
+    EXPECT_TRUE(r.ok()) << r.status();
+    return r.ok() ? *r : SolveResult{};
+  }
+
+  Scene scene_;
+  std::map<std::string, Reference> reference_;
+};
+
+TEST_F(CornellReference, DirectRangesContainTheExactDirectLight) {
+  Scene direct = scene_;
+  for (Surface& s : direct.surfaces) s.reflectance = 0;
+  const SolveResult r = solve_with_budget(direct);
+  ASSERT_EQ(r.points.size(), reference_.size());
+  for (const PointResult& p : r.points) {
+    const double exact = reference_.at(p.id).direct;
+    const double slack = 2e-4 * exact + 1e-9;  // the reference's own stated accuracy
+    EXPECT_LE(p.illuminance_lux.lower, exact + slack) << p.id;
+    EXPECT_GE(p.illuminance_lux.upper, exact - slack) << p.id;
+  }
+}
+
+TEST_F(CornellReference, TotalRangesContainTheReferenceWithInterreflections) {
+  const SolveResult r = solve_with_budget(scene_);
+  ASSERT_EQ(r.points.size(), reference_.size());
+  for (const PointResult& p : r.points) {
+    const Reference& ref = reference_.at(p.id);
+    EXPECT_LE(p.illuminance_lux.lower, ref.total + ref.total_uncertainty) << p.id;
+    EXPECT_GE(p.illuminance_lux.upper, ref.total - ref.total_uncertainty) << p.id;
+  }
+}
+
+}  // namespace
+}  // namespace luxbound

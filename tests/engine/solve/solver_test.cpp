@@ -1,0 +1,216 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "luxbound/form_factor.h"
+#include "luxbound/solve.h"
+
+namespace luxbound {
+namespace {
+
+ConvexPolygon polygon(const std::vector<Vec3>& v) {
+  auto p = make_convex_polygon(v);
+  EXPECT_TRUE(p.ok()) << p.status();
+  return *p;
+}
+
+Surface surface(std::string id, std::vector<std::vector<Vec3>> polys, double rho, double m) {
+  Surface s;
+  s.id = std::move(id);
+  for (auto& p : polys) s.polygons.push_back(polygon(p));
+  s.reflectance = rho;
+  s.exitance_lm_per_m2 = m;
+  return s;
+}
+
+// Axis-aligned box faces, inward-facing, of [0,a]x[0,b]x[0,c].
+std::vector<std::vector<Vec3>> box_faces(double a, double b, double c) {
+  return {{{0, 0, 0}, {a, 0, 0}, {a, b, 0}, {0, b, 0}},   // floor, faces +z
+          {{0, b, c}, {a, b, c}, {a, 0, c}, {0, 0, c}},   // ceiling, faces -z
+          {{0, 0, 0}, {0, b, 0}, {0, b, c}, {0, 0, c}},   // x = 0, faces +x
+          {{a, 0, c}, {a, b, c}, {a, b, 0}, {a, 0, 0}},   // x = a, faces -x
+          {{0, 0, c}, {a, 0, c}, {a, 0, 0}, {0, 0, 0}},   // y = 0, faces +y
+          {{0, b, 0}, {a, b, 0}, {a, b, c}, {0, b, c}}};  // y = b, faces -y
+}
+
+SolveResult solved(const Scene& scene, const Targets& targets) {
+  auto r = solve(scene, targets);
+  EXPECT_TRUE(r.ok()) << r.status();
+  return r.ok() ? *r : SolveResult{};
+}
+
+TEST(Solver, SingleEmitterOverABlackFloorGivesExactPointValues) {
+  Scene scene;
+  const double m = 1000;
+  scene.surfaces.push_back(
+      surface("panel", {{{-1, -1, 1}, {-1, 1, 1}, {1, 1, 1}, {1, -1, 1}}}, 0, m));
+  scene.surfaces.push_back(
+      surface("floor", {{{-3, -3, 0}, {3, -3, 0}, {3, 3, 0}, {-3, 3, 0}}}, 0, 0));
+  scene.points = {{"centre", {0, 0, 0}, {0, 0, 1}},
+                  {"corner", {1, 1, 0}, {0, 0, 1}},
+                  {"far", {2.5, -1, 0}, {0, 0, 1}},
+                  {"tilted", {0.3, 0.2, 0.1}, Vec3{0.6, 0, 0.8}}};
+  Targets t;
+  t.max_relative_width = 1e-6;
+  const SolveResult r = solved(scene, t);
+  ASSERT_EQ(r.points.size(), 4u);
+  const ConvexPolygon panel = scene.surfaces[0].polygons[0];
+  for (const PointResult& p : r.points) {
+    const CalculationPoint& c = *std::find_if(scene.points.begin(), scene.points.end(),
+                                              [&](auto& q) { return q.id == p.id; });
+    const double exact = m * point_form_factor(c.position, c.normal, panel, Derivatives::kNone).F;
+    EXPECT_LE(p.illuminance_lux.lower, exact) << p.id;
+    EXPECT_GE(p.illuminance_lux.upper, exact) << p.id;
+    EXPECT_TRUE(p.target_met) << p.id;
+    EXPECT_TRUE(p.guaranteed);
+  }
+  EXPECT_NEAR(r.points[0].illuminance_lux.estimate, m * 0.5541264240, 1e-6);
+}
+
+TEST(Solver, FurnaceRangesContainTheExactValueAndNarrowWithTheBudget) {
+  // Every face of a closed box emits e and reflects rho: B = e / (1 - rho) everywhere, and so
+  // is the illuminance at any inner point. The shared edges of a closed box keep the lower
+  // bounds converging slowly, so this checks validity at every budget and that more budget
+  // buys narrower ranges.
+  const double e = 100, rho = 0.5, exact = e / (1 - rho);
+  Scene scene;
+  const auto faces = box_faces(1, 1.5, 2);
+  const char* names[] = {"floor", "ceiling", "x0", "x1", "y0", "y1"};
+  for (int i = 0; i < 6; ++i) scene.surfaces.push_back(surface(names[i], {faces[i]}, rho, e));
+  scene.points = {{"mid", {0.5, 0.75, 0.3}, {0, 0, 1}}, {"low", {0.2, 0.2, 1e-3}, {0, 0, 1}}};
+  double previous = 1e300;
+  for (int64_t elements : {100, 1000, 5000}) {
+    Targets t;
+    t.max_relative_width = 0.01;
+    t.budget.max_elements = elements;
+    const SolveResult r = solved(scene, t);
+    double widest = 0;
+    for (const PointResult& p : r.points) {
+      EXPECT_LE(p.illuminance_lux.lower, exact * (1 + 1e-9)) << p.id << " budget " << elements;
+      EXPECT_GE(p.illuminance_lux.upper, exact * (1 - 1e-9)) << p.id << " budget " << elements;
+      widest = std::max(widest, p.illuminance_lux.width());
+    }
+    EXPECT_LT(widest, previous) << "budget " << elements;
+    EXPECT_FALSE(r.all_targets_met);  // 1% is out of reach at these budgets
+    previous = widest;
+  }
+}
+
+TEST(Solver, EnergyBalanceInAClosedRoom) {
+  // CIE 171 TC 5.8 style: all light emitted by the ceiling ends up incident on the room's
+  // surfaces, with interreflections: sum A E_avg = M A_c / (1 - rho) for a uniform rho.
+  const double m = 500, rho = 0.4;
+  Scene scene;
+  const auto faces = box_faces(2, 3, 2.5);
+  const char* names[] = {"floor", "ceiling", "x0", "x1", "y0", "y1"};
+  for (int i = 0; i < 6; ++i)
+    scene.surfaces.push_back(surface(names[i], {faces[i]}, rho, i == 1 ? m : 0));
+  Targets t;
+  t.max_relative_width = 0.2;
+  t.budget.max_elements = 3000;
+  const SolveResult r = solved(scene, t);
+  ASSERT_EQ(r.surfaces.size(), 6u);  // no points: every surface is an output
+  double lo = 0, hi = 0;
+  for (const SurfaceResult& s : r.surfaces) {
+    lo += s.area_m2 * s.e_avg_lux.lower;
+    hi += s.area_m2 * s.e_avg_lux.upper;
+  }
+  const double exact = m * 6.0 / (1 - rho);
+  EXPECT_LE(lo, exact);
+  EXPECT_GE(hi, exact);
+}
+
+// Exact direct illuminance behind an occluder: M (F(emitter) - F(emitter ∩ shadow)), the
+// shadow being the occluder's central projection from the point onto the emitter's plane.
+double shadowed(const Vec3& p, const ConvexPolygon& emitter, const std::vector<Vec3>& occluder,
+                double m) {
+  std::vector<Vec3> proj;
+  const double ze = emitter.vertices[0].z;
+  for (const Vec3& v : occluder) proj.push_back(p + (v - p) * ((ze - p.z) / (v.z - p.z)));
+  // Clip the emitter by the projected polygon's edges: inside is to the left of each edge seen
+  // from the side around which the projection winds counter-clockwise.
+  const Vec3 winding = newell_normal(proj);
+  std::vector<Vec3> clip = emitter.vertices;
+  for (size_t i = 0; i < proj.size() && !clip.empty(); ++i) {
+    const Vec3 a = proj[i], b = proj[(i + 1) % proj.size()];
+    const Vec3 inward = cross(winding, b - a);
+    std::vector<Vec3> next;
+    for (size_t k = 0; k < clip.size(); ++k) {
+      const Vec3 u = clip[k], w = clip[(k + 1) % clip.size()];
+      const double hu = dot(inward, u - a), hw = dot(inward, w - a);
+      if (hu >= 0) next.push_back(u);
+      if ((hu >= 0) != (hw >= 0)) next.push_back(u + (w - u) * (hu / (hu - hw)));
+    }
+    clip = next;
+  }
+  const double full = point_form_factor(p, {0, 0, 1}, emitter, Derivatives::kNone).F;
+  double hidden = 0;
+  if (clip.size() >= 3) {
+    auto part = make_convex_polygon(clip);
+    if (part.ok()) hidden = point_form_factor(p, {0, 0, 1}, *part, Derivatives::kNone).F;
+  }
+  return m * (full - hidden);
+}
+
+TEST(Solver, OccluderRangesContainTheExactShadowedValues) {
+  const double m = 1000;
+  Scene scene;
+  scene.surfaces.push_back(
+      surface("panel", {{{-0.5, -0.5, 2}, {-0.5, 0.5, 2}, {0.5, 0.5, 2}, {0.5, -0.5, 2}}}, 0, m));
+  const std::vector<Vec3> occ{{-0.3, -0.4, 1}, {0.4, -0.4, 1}, {0.4, 0.3, 1}, {-0.3, 0.3, 1}};
+  // A two-sided blocker: both faces, so it also blocks as a "surface" facing either way.
+  scene.surfaces.push_back(surface("blocker", {occ, {occ[3], occ[2], occ[1], occ[0]}}, 0, 0));
+  scene.surfaces.push_back(
+      surface("floor", {{{-3, -3, 0}, {3, -3, 0}, {3, 3, 0}, {-3, 3, 0}}}, 0, 0));
+  std::vector<Vec3> xs;
+  for (double x : {-1.2, -0.6, -0.2, 0.0, 0.3, 0.7, 1.3}) {
+    for (double y : {-0.9, 0.0, 0.5}) {
+      scene.points.push_back({"p" + std::to_string(xs.size()), {x, y, 0}, {0, 0, 1}});
+      xs.push_back({x, y, 0});
+    }
+  }
+  Targets t;
+  t.max_width_lux = 2;
+  t.budget.max_seconds = 20;
+  const SolveResult r = solved(scene, t);
+  const ConvexPolygon panel = scene.surfaces[0].polygons[0];
+  int met = 0;
+  for (size_t i = 0; i < r.points.size(); ++i) {
+    const double exact = shadowed(xs[i], panel, occ, m);
+    EXPECT_LE(r.points[i].illuminance_lux.lower, exact + 1e-9) << r.points[i].id;
+    EXPECT_GE(r.points[i].illuminance_lux.upper, exact - 1e-9) << r.points[i].id;
+    met += r.points[i].target_met;
+  }
+  // From a point, one occluder's shadow is computed exactly: every range meets 2 lux.
+  EXPECT_EQ(met, static_cast<int>(r.points.size()));
+}
+
+TEST(Solver, RejectsBadTargetsAndUnknownOutputs) {
+  Scene scene;
+  scene.surfaces.push_back(surface("panel", {{{0, 0, 1}, {0, 1, 1}, {1, 1, 1}, {1, 0, 1}}}, 0, 10));
+  Targets t;
+  t.max_relative_width = 1.5;
+  EXPECT_THAT(solve(scene, t).status().message(),
+              ::testing::HasSubstr("targets.max_relative_width"));
+  t = {};
+  t.outputs.points = {"nope"};
+  EXPECT_THAT(solve(scene, t).status().message(),
+              ::testing::HasSubstr("targets.outputs.points[0]: no such id \"nope\""));
+  scene.surfaces[0].reflectance = 1.2;
+  EXPECT_THAT(solve(scene, {}).status().message(),
+              ::testing::HasSubstr("surfaces[0].reflectance: 1.2 is outside [0, 1)"));
+}
+
+TEST(Solver, CancelledBeforeTheFirstRound) {
+  Scene scene;
+  scene.surfaces.push_back(surface("panel", {{{0, 0, 1}, {0, 1, 1}, {1, 1, 1}, {1, 0, 1}}}, 0, 10));
+  scene.points = {{"p", {0.5, 0.5, 0}, {0, 0, 1}}};
+  std::atomic<bool> cancel{true};
+  SolveOptions o;
+  o.cancel = &cancel;
+  EXPECT_EQ(solve(scene, {}, o).status().code(), absl::StatusCode::kCancelled);
+}
+
+}  // namespace
+}  // namespace luxbound
