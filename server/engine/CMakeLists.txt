@@ -11,6 +11,7 @@ add_library(luxbound_engine
   src/bounds/form_factor_bounds.cpp
   src/visibility/shaft.cpp
   src/visibility/point_occlusion.cpp
+  src/visibility/element_occlusion.cpp
   src/hierarchy/element_tree.cpp
   src/solve/solver.cpp
 )

@@ -13,6 +13,7 @@
 #include "luxbound/form_factor_bounds.h"
 #include "luxbound/solve.h"
 #include "src/hierarchy/element_tree.h"
+#include "src/visibility/element_occlusion.h"
 #include "src/visibility/point_occlusion.h"
 #include "src/visibility/shaft.h"
 
@@ -222,6 +223,19 @@ void Solver::compute_link(Link& l, const std::vector<int>& parent_candidates, bo
     return;
   }
   const Element& r = tree_.elements()[l.receiver];
+  // Projections from the receiver's vertices drop occluders that hide nothing and find
+  // sources hidden from the whole receiver (element_occlusion.h).
+  std::vector<int> blocking;
+  for (int o : l.candidates) {
+    const ElementShadow shadow = element_shadow(r.poly, src.poly, tree_.elements()[o].poly);
+    if (shadow == ElementShadow::kFull) {
+      l.f_min = l.f_max = l.f_est = 0;
+      l.candidates.clear();
+      return;
+    }
+    if (shadow != ElementShadow::kNone) blocking.push_back(o);
+  }
+  l.candidates = std::move(blocking);
   const auto b = form_factor_bounds(r.poly, src.poly, method_);
   l.f_min = b.ok() ? b->min : 0;
   l.f_max = b.ok() ? b->max : 1;
