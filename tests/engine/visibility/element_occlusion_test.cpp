@@ -1,0 +1,58 @@
+#include "src/visibility/element_occlusion.h"
+
+#include <gtest/gtest.h>
+
+#include "support/random_geometry.h"
+#include "support/segment_blocked.h"
+
+namespace luxbound {
+namespace {
+
+// Every claim of element_shadow checked by brute force: segments from a grid of receiver
+// points to a grid of source points, against the occluder.
+TEST(ElementOcclusion, ClaimsHoldUnderBruteForceSampling) {
+  testing::RandomGeometry rg(77);
+  int full = 0, none = 0, partial = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const auto r = make_convex_polygon(
+        rg.convex_polygon({0, 0, 0}, {0, 0, 1}, rg.integer(3, 4), rg.log_uniform(0.02, 0.5), 1));
+    const auto s =
+        make_convex_polygon(rg.convex_polygon({rg.uniform(-0.5, 0.5), rg.uniform(-0.5, 0.5), 2},
+                                              {0, 0, -1}, 4, rg.uniform(0.05, 0.5), 1));
+    const auto o = make_convex_polygon(rg.convex_polygon(
+        {rg.uniform(-0.6, 0.6), rg.uniform(-0.6, 0.6), rg.uniform(0.3, 1.7)}, rg.unit_vector(),
+        rg.integer(3, 5), rg.log_uniform(0.05, 1), rg.uniform(0.2, 1)));
+    if (!r.ok() || !s.ok() || !o.ok()) continue;
+    const ElementShadow shadow = element_shadow(*r, *s, *o);
+    if (shadow == ElementShadow::kPartial || shadow == ElementShadow::kUnknown) {
+      ++partial;
+      continue;
+    }
+    (shadow == ElementShadow::kFull ? full : none)++;
+    auto at = [](const ConvexPolygon& p, double a, double b) {
+      const auto& v = p.vertices;
+      const Vec3 q = v.size() == 4 ? v[0] * ((1 - a) * (1 - b)) + v[1] * (a * (1 - b)) +
+                                         v[2] * (a * b) + v[3] * ((1 - a) * b)
+                                   : v[0] * (1 - a) + (v[1] * (1 - b) + v[2] * b) * a;
+      return q;
+    };
+    for (int i = 0; i <= 6; ++i) {
+      for (int j = 0; j <= 6; ++j) {
+        const Vec3 x = at(*r, i / 6.0, j / 6.0);
+        for (int k = 0; k <= 6; ++k) {
+          for (int l = 0; l <= 6; ++l) {
+            const Vec3 y = at(*s, k / 6.0, l / 6.0);
+            ASSERT_EQ(testing::segment_blocked(x, y, *o), shadow == ElementShadow::kFull)
+                << "trial " << trial;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(full, 20);
+  EXPECT_GT(none, 200);
+  EXPECT_GT(partial, 200);
+}
+
+}  // namespace
+}  // namespace luxbound
