@@ -133,7 +133,7 @@ TEST(SceneToJson, WritesASceneFileThatReadsBackEqual) {
   const absl::StatusOr<v1::Scene> scene = scene_from_file(kCornell);
   ASSERT_TRUE(scene.ok()) << scene.status();
   const std::string json = scene_to_json(*scene);
-  EXPECT_THAT(json, HasSubstr("\"exitance_lm_per_m2\""));  // proto names
+  EXPECT_THAT(json, HasSubstr("\"exitance_lm_per_m2\""));          // proto names
   EXPECT_THAT(json, HasSubstr("\"role\": \"ROLE_UNSPECIFIED\""));  // defaults printed
   const absl::StatusOr<v1::Scene> back = scene_from_json(json);
   ASSERT_TRUE(back.ok()) << back.status();

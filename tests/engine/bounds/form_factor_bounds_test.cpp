@@ -6,15 +6,12 @@
 #include <cmath>
 
 #include "luxbound/form_factor.h"
+#include "support/polygons.h"
 
 namespace luxbound {
 namespace {
 
-ConvexPolygon polygon(const std::vector<Vec3>& v) {
-  auto p = make_convex_polygon(v);
-  EXPECT_TRUE(p.ok()) << p.status();
-  return *p;
-}
+using testing::polygon;
 
 constexpr BoundMethod kAll[] = {BoundMethod::kExhaustive, BoundMethod::kLinear,
                                 BoundMethod::kCertified, BoundMethod::kSimple,

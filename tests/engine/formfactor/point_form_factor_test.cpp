@@ -5,6 +5,7 @@
 
 #include "luxbound/form_factor.h"
 #include "support/form_factor_reference.h"
+#include "support/polygons.h"
 #include "support/random_geometry.h"
 
 namespace luxbound {
@@ -15,11 +16,7 @@ using testing::LVec3;
 using testing::RandomGeometry;
 using testing::to_long;
 
-ConvexPolygon polygon(const std::vector<Vec3>& v) {
-  auto p = make_convex_polygon(v);
-  EXPECT_TRUE(p.ok()) << p.status();
-  return *p;
-}
+using testing::polygon;
 
 double F(const Vec3& x, const Vec3& n, const std::vector<Vec3>& e,
          Derivatives d = Derivatives::kNone) {

@@ -5,15 +5,12 @@
 
 #include "luxbound/form_factor.h"
 #include "luxbound/solve.h"
+#include "support/polygons.h"
 
 namespace luxbound {
 namespace {
 
-ConvexPolygon polygon(const std::vector<Vec3>& v) {
-  auto p = make_convex_polygon(v);
-  EXPECT_TRUE(p.ok()) << p.status();
-  return *p;
-}
+using testing::polygon;
 
 Surface surface(std::string id, std::vector<std::vector<Vec3>> polys, double rho, double m) {
   Surface s;
