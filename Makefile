@@ -7,7 +7,7 @@ SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 # Size of the bound-validity sweep that ctest runs (random receiver/emitter pairs).
 LUXBOUND_SWEEP_PAIRS ?= 100000
 
-.PHONY: deps configure build test bench clean
+.PHONY: deps configure build test bench demo clean
 
 # Installs only what is missing, so a second run does nothing.
 deps:
@@ -29,6 +29,11 @@ build: configure
 test: deps build
 	cd $(BUILD_DIR) && LUXBOUND_SWEEP_PAIRS=$(LUXBOUND_SWEEP_PAIRS) \
 	  ctest --output-on-failure -j $(JOBS)
+
+# The built-in office scene, solved in-process; the result JSON lands in out/.
+demo: deps build
+	mkdir -p out
+	$(BUILD_DIR)/bin/luxbound solve --demo --out out/demo-result.json
 
 # Benchmarks run from their own Release (-O3) tree: the default tree is RelWithDebInfo.
 bench: deps

@@ -1,13 +1,32 @@
 # The client's core: scene files (proto3 JSON), their validation with field paths, and the
-# conversion of scenes and targets to the engine's model. The luxbound CLI will build on it.
+# conversion of scenes and targets to the engine's model and of results back, and the
+# built-in demo scene. The luxbound CLI builds on it.
 add_library(luxbound_client_core STATIC
   field_violation.cpp
   scene_json.cpp
   scene_validation.cpp
   scene_conversion.cpp
+  result_conversion.cpp
+  demo_scene.cpp
 )
 # Headers are included as "client/<name>.h".
 target_include_directories(luxbound_client_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(luxbound_client_core
   PUBLIC luxbound_engine luxbound_proto absl::status absl::statusor absl::strings
   PRIVATE luxbound_flags)
+
+# The luxbound command line: `luxbound solve` runs the engine in-process.
+find_package(CLI11 CONFIG REQUIRED)
+add_library(luxbound_cli STATIC
+  criterion_names.cpp
+  range_format.cpp
+  office_verdict.cpp
+  solve_summary.cpp
+  solve_command.cpp
+)
+target_link_libraries(luxbound_cli
+  PUBLIC luxbound_client_core luxbound_engine luxbound_proto absl::status absl::strings
+         absl::str_format
+  PRIVATE luxbound_flags)
+add_executable(luxbound luxbound_main.cpp)
+target_link_libraries(luxbound PRIVATE luxbound_cli CLI11::CLI11 luxbound_flags)

@@ -16,6 +16,17 @@ struct FileCloser {
   void operator()(std::FILE* f) const { std::fclose(f); }
 };
 
+// Pretty-printed, proto field names, every primitive field; empty if the printer fails.
+std::string message_to_json(const google::protobuf::Message& message) {
+  pbutil::JsonPrintOptions options;
+  options.add_whitespace = true;
+  options.always_print_primitive_fields = true;
+  options.preserve_proto_field_names = true;
+  std::string json;
+  if (!pbutil::MessageToJsonString(message, &json, options).ok()) return "";
+  return json;
+}
+
 }  // namespace
 
 absl::StatusOr<v1::Scene> scene_from_json(std::string_view json) {
@@ -47,14 +58,8 @@ absl::StatusOr<v1::Scene> scene_from_file(const std::filesystem::path& path) {
   return scene;
 }
 
-std::string result_to_json(const v1::SolveResult& result) {
-  pbutil::JsonPrintOptions options;
-  options.add_whitespace = true;
-  options.always_print_primitive_fields = true;
-  options.preserve_proto_field_names = true;
-  std::string json;
-  if (!pbutil::MessageToJsonString(result, &json, options).ok()) return "";
-  return json;
-}
+std::string scene_to_json(const v1::Scene& scene) { return message_to_json(scene); }
+
+std::string result_to_json(const v1::SolveResult& result) { return message_to_json(result); }
 
 }  // namespace luxbound::client

@@ -1,6 +1,6 @@
 // Scene files: the proto3 JSON mapping of luxbound.v1.Scene, read with protobuf's own JSON
 // parser (snake_case and lowerCamelCase field names both work; unknown fields are errors),
-// and results written as JSON.
+// and scenes and results written as JSON.
 #pragma once
 
 #include <filesystem>
@@ -20,6 +20,11 @@ absl::StatusOr<luxbound::v1::Scene> scene_from_json(std::string_view json);
 // Reads and parses a scene file. A file that cannot be read gives the status of its errno
 // (NOT_FOUND, PERMISSION_DENIED, ...); every message starts with the path.
 absl::StatusOr<luxbound::v1::Scene> scene_from_file(const std::filesystem::path& path);
+
+// A scene file: pretty-printed JSON with the proto field names (snake_case) and every
+// primitive field, which scene_from_json reads back to an equal message. Empty only if
+// protobuf's printer fails.
+std::string scene_to_json(const luxbound::v1::Scene& scene);
 
 // Pretty-printed JSON with the proto field names (snake_case) and every primitive field,
 // zeros and falses included. Empty only if protobuf's printer fails, which it does not for

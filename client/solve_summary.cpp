@@ -1,0 +1,232 @@
+#include "client/solve_summary.h"
+
+#include <algorithm>
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
+#include "client/criterion_names.h"
+#include "client/range_format.h"
+
+namespace luxbound::client {
+namespace {
+
+// Illuminance is never negative and U0 lies in [0, 1]: clamping keeps every range valid and
+// drops the rounding-level overshoot of the bounds from the display.
+Range illuminance(const Range& r) {
+  return {std::max(r.lower, 0.0), std::max(r.upper, 0.0), std::max(r.estimate, 0.0)};
+}
+Range uniformity(const Range& r) {
+  return {std::clamp(r.lower, 0.0, 1.0), std::clamp(r.upper, 0.0, 1.0),
+          std::clamp(r.estimate, 0.0, 1.0)};
+}
+
+std::string lux(const Range& r) { return format_range(illuminance(r)); }
+std::string u0(const Range& r) { return format_range(uniformity(r)); }
+
+std::string plural(int64_t n, const char* one, const char* many) {
+  return absl::StrCat(n, " ", n == 1 ? one : many);
+}
+
+// Columns padded to their widest cell, counting UTF-8 code points (the ranges' en dash).
+class TextTable {
+ public:
+  explicit TextTable(std::vector<std::string> header) { rows_.push_back(std::move(header)); }
+  void add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
+
+  void print(std::ostream& out) const {
+    std::vector<size_t> widths;
+    for (const auto& row : rows_) {
+      widths.resize(std::max(widths.size(), row.size()), 0);
+      for (size_t c = 0; c < row.size(); ++c) widths[c] = std::max(widths[c], length(row[c]));
+    }
+    for (const auto& row : rows_) {
+      std::string line = "  ";
+      for (size_t c = 0; c < row.size(); ++c) {
+        line += row[c];
+        if (c + 1 < row.size()) line.append(widths[c] - length(row[c]) + 2, ' ');
+      }
+      out << line << "\n";
+    }
+  }
+
+ private:
+  static size_t length(std::string_view s) {
+    return static_cast<size_t>(
+        std::count_if(s.begin(), s.end(), [](char ch) { return (ch & 0xC0) != 0x80; }));
+  }
+  std::vector<std::vector<std::string>> rows_;
+};
+
+std::string describe_targets(const Targets& targets) {
+  std::vector<std::string> parts;
+  if (targets.max_width_lux) {
+    parts.push_back(absl::StrCat("width <= ", *targets.max_width_lux, " lx"));
+  }
+  if (targets.max_relative_width) {
+    parts.push_back(absl::StrCat("width / upper <= ", *targets.max_relative_width));
+  }
+  if (parts.empty()) return "the engine's default relative width";
+  return absl::StrJoin(parts, " and ");
+}
+
+struct Worst {
+  std::string what;  // "point desk" or "grid workplane cell (3, 0)"
+  std::optional<Vec3> position;
+  Range range;
+};
+
+std::string format_position(const Vec3& p) {
+  return absl::StrFormat("(%.2f, %.2f, %.2f) m", p.x, p.y, p.z);
+}
+
+// The point or grid cell with the widest range; without points and grids, the widest range
+// of a surface.
+std::optional<Worst> find_worst(const Scene& scene, const SolveResult& result) {
+  std::optional<Worst> worst;
+  auto consider = [&](const Range& range, auto describe) {
+    if (!worst || range.width() > worst->range.width()) {
+      worst = describe();
+      worst->range = range;
+    }
+  };
+  std::map<std::string_view, const CalculationPoint*> points;
+  for (const CalculationPoint& p : scene.points) points[p.id] = &p;
+  std::map<std::string_view, const CalculationGrid*> grids;
+  for (const CalculationGrid& g : scene.grids) grids[g.id] = &g;
+  for (const PointResult& p : result.points) {
+    consider(p.illuminance_lux, [&] {
+      Worst w{absl::StrCat("point ", p.id), std::nullopt, {}};
+      if (auto it = points.find(p.id); it != points.end()) w.position = it->second->position;
+      return w;
+    });
+  }
+  for (const GridResult& g : result.grids) {
+    const auto it = grids.find(g.id);
+    const CalculationGrid* grid = it == grids.end() ? nullptr : it->second;
+    for (size_t k = 0; k < g.cells.size(); ++k) {
+      consider(g.cells[k], [&] {
+        if (grid == nullptr) return Worst{absl::StrCat("grid ", g.id, " cell ", k), {}, {}};
+        const int i = static_cast<int>(k) % grid->count_u, j = static_cast<int>(k) / grid->count_u;
+        const Vec3 position = grid->origin + grid->edge_u * ((i + 0.5) / grid->count_u) +
+                              grid->edge_v * ((j + 0.5) / grid->count_v);
+        return Worst{absl::StrCat("grid ", g.id, " cell (", i, ", ", j, ")"), position, {}};
+      });
+    }
+  }
+  if (worst) return worst;
+  for (const SurfaceResult& s : result.surfaces) {
+    consider(s.e_min_lux, [&] { return Worst{absl::StrCat("surface ", s.id, " E_min"), {}, {}}; });
+    consider(s.e_avg_lux, [&] { return Worst{absl::StrCat("surface ", s.id, " E_avg"), {}, {}}; });
+    consider(s.e_max_lux, [&] { return Worst{absl::StrCat("surface ", s.id, " E_max"), {}, {}}; });
+  }
+  return worst;
+}
+
+}  // namespace
+
+void print_solve_summary(const Scene& scene, const Targets& targets, const SolveResult& result,
+                         std::ostream& out) {
+  int64_t grid_points = 0;
+  for (const CalculationGrid& g : scene.grids) grid_points += int64_t{g.count_u} * g.count_v;
+  out << "scene \"" << scene.name << "\": " << plural(scene.surfaces.size(), "surface", "surfaces")
+      << ", " << plural(scene.grids.size(), "grid", "grids") << " ("
+      << plural(grid_points, "point", "points") << "), "
+      << plural(scene.points.size(), "calculation point", "calculation points") << "\n";
+  const SolveStats& st = result.stats;
+  out << absl::StrFormat(
+      "solved with criterion %s in %.*f s: %d elements, %d links, %d refinement rounds, %d "
+      "form-factor evaluations\n",
+      criterion_name(targets.criterion), st.seconds_total < 10 ? 2 : 1, st.seconds_total,
+      st.elements, st.links, st.refinement_rounds, st.form_factor_evaluations);
+  if (criterion_is_guaranteed(targets.criterion)) {
+    out << "ranges are guaranteed: the exact value lies inside every lo\u2013hi range (rounded "
+           "outward)\n";
+  } else {
+    out << "ranges are ESTIMATES, not guaranteed: " << criterion_name(targets.criterion)
+        << " is a baseline criterion\n";
+  }
+
+  if (!result.surfaces.empty()) {
+    out << "\nsurfaces (illuminance in lx):\n";
+    TextTable table({"surface", "area m2", "E_min", "E_avg", "E_max", "U0", "target"});
+    for (const SurfaceResult& s : result.surfaces) {
+      table.add({s.id, absl::StrFormat("%.2f", s.area_m2), lux(s.e_min_lux), lux(s.e_avg_lux),
+                 lux(s.e_max_lux), u0(s.uniformity), s.target_met ? "met" : "missed"});
+    }
+    table.print(out);
+  }
+
+  if (!result.grids.empty()) {
+    out << "\ngrids (illuminance in lx):\n";
+    std::map<std::string_view, const CalculationGrid*> grids;
+    for (const CalculationGrid& g : scene.grids) grids[g.id] = &g;
+    for (const GridResult& g : result.grids) {
+      std::string shape;
+      if (auto it = grids.find(g.id); it != grids.end()) {
+        shape = absl::StrFormat(" (%d x %d points)", it->second->count_u, it->second->count_v);
+      }
+      const int64_t met = std::count_if(g.cells.begin(), g.cells.end(), [&](const Range& r) {
+        const bool abs_ok = !targets.max_width_lux || r.width() <= *targets.max_width_lux;
+        const bool rel_ok =
+            !targets.max_relative_width || r.width() <= *targets.max_relative_width * r.upper;
+        return abs_ok && rel_ok;
+      });
+      out << "  " << g.id << shape << ": E_min " << lux(g.e_min_lux) << ", E_avg "
+          << lux(g.e_avg_lux) << " (estimate "
+          << absl::StrFormat("%.*f", range_decimals(0, g.e_avg_lux.upper),
+                             illuminance(g.e_avg_lux).estimate)
+          << "), E_max " << lux(g.e_max_lux) << ", U0 " << u0(g.uniformity) << "; target "
+          << (g.target_met ? "met" : "missed");
+      if (!g.target_met && (targets.max_width_lux || targets.max_relative_width)) {
+        out << " (" << met << " of " << g.cells.size() << " points meet it)";
+      }
+      out << "\n";
+    }
+  }
+
+  if (!result.points.empty()) {
+    double lowest = result.points[0].illuminance_lux.lower;
+    double highest = result.points[0].illuminance_lux.upper;
+    int64_t met = 0;
+    for (const PointResult& p : result.points) {
+      lowest = std::min(lowest, p.illuminance_lux.lower);
+      highest = std::max(highest, p.illuminance_lux.upper);
+      met += p.target_met;
+    }
+    out << "\n"
+        << plural(result.points.size(), "calculation point", "calculation points")
+        << ": illuminance within " << lux({lowest, highest, lowest}) << " lx; " << met << " of "
+        << result.points.size() << " meet the target (each point's range is in the --out JSON)\n";
+  }
+
+  out << "\n";
+  if (const std::optional<Worst> worst = find_worst(scene, result)) {
+    const Range r = illuminance(worst->range);
+    out << "worst point: " << worst->what;
+    if (worst->position) out << " at " << format_position(*worst->position);
+    out << ": " << lux(worst->range) << " lx (width "
+        << format_rounded(r.width(), range_decimals(0, r.width()), /*round_up=*/true) << " lx";
+    if (r.upper > 0)
+      out << absl::StrFormat(", %.1f%% of its upper bound", 100 * r.width() / r.upper);
+    out << ")\n";
+  }
+  out << "targets (" << describe_targets(targets) << "): ";
+  if (result.all_targets_met) {
+    out << "all met\n";
+  } else {
+    out << "NOT all met: the solver ran out of budget (--max-seconds, --max-elements) or could "
+           "refine no further"
+        << (criterion_is_guaranteed(targets.criterion) ? "; the ranges above are still guaranteed"
+                                                       : "")
+        << "\n";
+  }
+}
+
+}  // namespace luxbound::client

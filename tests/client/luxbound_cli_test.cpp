@@ -1,0 +1,211 @@
+// End-to-end tests of `luxbound solve`: run the built binary and check its exit status, its
+// summary on stdout, its messages on stderr and the result JSON it writes.
+#include <gmock/gmock.h>
+#include <google/protobuf/util/json_util.h>
+#include <google/protobuf/util/message_differencer.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+#include <string>
+
+#include "client/demo_scene.h"
+#include "client/scene_json.h"
+#include "luxbound/v1/scene.pb.h"
+
+namespace luxbound::client {
+namespace {
+
+using ::testing::AnyOf;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+constexpr const char* kBinary = LUXBOUND_PATH;
+const std::string kCornell = LUXBOUND_SHARED_DIR "/scenes/cornell/scene.json";
+
+struct RunResult {
+  int exit_code = -1;  // -1 if the process did not exit normally
+  std::string out, err;
+};
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
+}
+
+// A fresh path in the test's temporary directory.
+std::string temp_path(const std::string& name) {
+  return ::testing::TempDir() + "luxbound_cli_" + std::to_string(getpid()) + "_" + name;
+}
+
+std::string quoted(const std::string& arg) {
+  std::string q = "'";
+  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// Runs luxbound with `args`, stdout and stderr captured separately.
+RunResult run_luxbound(std::initializer_list<std::string> args) {
+  const std::string out_path = temp_path("stdout"), err_path = temp_path("stderr");
+  std::string command = quoted(kBinary);
+  for (const std::string& arg : args) command += " " + quoted(arg);
+  command += " > " + quoted(out_path) + " 2> " + quoted(err_path) + " < /dev/null";
+  const int status = std::system(command.c_str());
+  RunResult run;
+  if (status != -1 && WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
+  run.out = read_file(out_path);
+  run.err = read_file(err_path);
+  std::remove(out_path.c_str());
+  std::remove(err_path.c_str());
+  return run;
+}
+
+TEST(LuxboundSolve, DemoPrintsTheWorkPlaneAndAVerdictAndWritesTheResult) {
+  const std::string result_path = temp_path("demo_result.json");
+  const RunResult run =
+      run_luxbound({"solve", "--demo", "--max-seconds", "20", "--out", result_path});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("workplane (12 x 7 points): E_min "));
+  EXPECT_THAT(run.out, HasSubstr("floor"));
+  EXPECT_THAT(run.out, HasSubstr("worst point: grid workplane cell ("));
+  EXPECT_THAT(run.out, HasSubstr("EN 12464-1 office"));
+  EXPECT_THAT(run.out, AnyOf(HasSubstr("): PASS guaranteed"), HasSubstr("): FAIL guaranteed"),
+                             HasSubstr("): UNDECIDED")));
+  EXPECT_THAT(run.err, HasSubstr("round 0: "));
+  EXPECT_THAT(run.err, HasSubstr("of outputs meet the target"));
+
+  v1::SolveResult result;
+  google::protobuf::util::JsonParseOptions strict;
+  strict.ignore_unknown_fields = false;
+  ASSERT_TRUE(
+      google::protobuf::util::JsonStringToMessage(read_file(result_path), &result, strict).ok());
+  std::remove(result_path.c_str());
+  ASSERT_EQ(result.grids_size(), 1);
+  const v1::GridResult& grid = result.grids(0);
+  EXPECT_EQ(grid.id(), "workplane");
+  ASSERT_EQ(grid.cells_size(), 84);
+  for (int k = 0; k < grid.cells_size(); ++k) {
+    const v1::Range& cell = grid.cells(k);
+    EXPECT_LE(cell.lower(), cell.estimate()) << "cell " << k;
+    EXPECT_LE(cell.estimate(), cell.upper()) << "cell " << k;
+    EXPECT_GT(cell.upper(), 0) << "cell " << k;
+  }
+  EXPECT_LE(grid.e_avg_lux().lower(), grid.e_avg_lux().upper());
+  EXPECT_EQ(result.surfaces_size(), 12);  // every surface is reported
+  EXPECT_GT(result.stats().elements(), 0);
+}
+
+TEST(LuxboundSolve, DumpSceneWritesTheDemoSceneWithoutSolving) {
+  const std::string scene_path = temp_path("demo_scene.json");
+  const RunResult run = run_luxbound({"solve", "--demo", "--dump-scene", scene_path});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.err, Not(HasSubstr("round 0")));
+  const absl::StatusOr<v1::Scene> scene = scene_from_file(scene_path);
+  std::remove(scene_path.c_str());
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  EXPECT_TRUE(google::protobuf::util::MessageDifferencer::Equals(*scene, demo_office_scene()));
+}
+
+TEST(LuxboundSolve, SolvesTheCornellReferenceScene) {
+  const RunResult run = run_luxbound({"solve", kCornell, "--max-elements", "2000"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("scene \"cornell-box-grey\""));
+  EXPECT_THAT(run.out, HasSubstr("73 calculation points"));
+  EXPECT_THAT(run.out, HasSubstr("worst point: point "));
+  EXPECT_THAT(run.out, Not(HasSubstr("EN 12464-1")));  // the verdict is the demo's
+}
+
+TEST(LuxboundSolve, BaselineCriterionSaysItsRangesAreEstimates) {
+  const RunResult run =
+      run_luxbound({"solve", "--demo", "--criterion", "hanrahan", "--max-elements", "2000"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("ranges are ESTIMATES, not guaranteed"));
+  EXPECT_THAT(run.out, HasSubstr("(estimated: baseline criterion, not guaranteed)"));
+}
+
+TEST(LuxboundSolve, InvalidSceneNamesEachFieldAndExitsWithTwo) {
+  const std::string scene_path = temp_path("invalid_scene.json");
+  write_file(scene_path, R"({"name": "bad", "surfaces": [
+    {"id": "floor", "reflectance": 1.2,
+     "polygons": [{"vertices": [{}, {"x": 1}, {"x": 1, "y": 1}, {"y": 1}]}]},
+    {"id": "arrow", "reflectance": 0.5,
+     "polygons": [{"vertices": [{"z": 1}, {"x": 2, "z": 1}, {"x": 1, "y": 0.2, "z": 1},
+                                {"x": 1, "y": 2, "z": 1}]}]}]})");
+  const RunResult run = run_luxbound({"solve", scene_path});
+  std::remove(scene_path.c_str());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.err, HasSubstr("luxbound: invalid scene: " + scene_path + "\n"));
+  EXPECT_THAT(run.err, HasSubstr("\n  surfaces[0].reflectance: 1.2 is outside [0, 1)\n"));
+  EXPECT_THAT(run.err, HasSubstr("\n  surfaces[1].polygons[0]: vertex"));
+  EXPECT_THAT(run.err, HasSubstr("reflex"));
+  EXPECT_EQ(run.out, "");
+}
+
+TEST(LuxboundSolve, MalformedSceneFileIsInvalidInput) {
+  const std::string scene_path = temp_path("malformed_scene.json");
+  write_file(scene_path, R"({"surfaces": [{"id": "floor", "bogus": 1}]})");
+  const RunResult run = run_luxbound({"solve", scene_path});
+  std::remove(scene_path.c_str());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.err, HasSubstr("luxbound: invalid scene: " + scene_path + ": "));
+  EXPECT_THAT(run.err, HasSubstr("bogus"));
+}
+
+TEST(LuxboundSolve, MissingSceneFileIsAnErrorNamingThePath) {
+  const std::string missing = temp_path("no_such_scene.json");
+  const RunResult run = run_luxbound({"solve", missing});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_THAT(run.err, HasSubstr("luxbound: " + missing + ": cannot open"));
+  EXPECT_THAT(run.err, HasSubstr("No such file or directory"));
+}
+
+TEST(LuxboundSolve, UnwritableResultFileIsAnError) {
+  const RunResult run = run_luxbound({"solve", kCornell, "--max-elements", "100", "--out",
+                                      temp_path("no_such_dir") + "/result.json"});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_THAT(run.err, HasSubstr("result.json: cannot write"));
+}
+
+TEST(LuxboundSolve, BadCommandLinesExitWithTwo) {
+  for (std::initializer_list<std::string> args : {
+           std::initializer_list<std::string>{"solve"},
+           {"solve", "--demo", "--target-relative", "0"},
+           {"solve", "--demo", "--target-relative", "1.5"},
+           {"solve", "--demo", "--target-width-lux", "-1"},
+           {"solve", "--demo", "--criterion", "bogus"},
+           {"solve", "--demo", "--threads", "0"},
+           {"solve", "--demo", "--max-seconds", "0"},
+           {"solve", "--demo", kCornell},
+           {"solve", kCornell, "--dump-scene", "x.json"},
+           {"frobnicate"},
+       }) {
+    const RunResult run = run_luxbound(args);
+    std::string joined;
+    for (const std::string& a : args) joined += a + " ";
+    EXPECT_EQ(run.exit_code, 2) << joined << "\n" << run.err;
+    EXPECT_THAT(run.err, Not(HasSubstr("round 0"))) << joined;
+  }
+}
+
+TEST(LuxboundSolve, HelpDescribesTheFlags) {
+  const RunResult run = run_luxbound({"solve", "--help"});
+  EXPECT_EQ(run.exit_code, 0);
+  for (const char* flag : {"--target-width-lux", "--target-relative", "--criterion", "--threads",
+                           "--max-seconds", "--max-elements", "--out", "--demo", "--dump-scene"}) {
+    EXPECT_THAT(run.out, HasSubstr(flag));
+  }
+  EXPECT_THAT(run.out, HasSubstr("single-threaded"));
+}
+
+}  // namespace
+}  // namespace luxbound::client
