@@ -105,6 +105,9 @@ class Solver {
   SolveResult results() const;
   bool meets(const Range& r) const;
   bool refine_round(const SolveResult& current, double& eps);
+  std::vector<double> importance(const SolveResult& current,
+                                 const std::set<std::string>& unmet_points,
+                                 const std::set<std::string>& unmet_grids) const;
   bool split_element_link(int index);
   bool split_point_link(int index);
   bool budget_left() const;
@@ -566,21 +569,87 @@ bool Solver::refine_round(const SolveResult& current, double& eps) {
     for (auto [unc, li] : u)
       if (unc >= 0.25 * worst && unc > 0 && budget_left()) any |= split_point_link(li);
   }
+  // Element links: refine where the unmet answers are sensitive (importance, below).
+  const std::vector<double> weight = importance(current, unmet_points, unmet_grid_ids);
   double largest = 0;
-  std::vector<std::pair<double, int>> candidates;
+  std::vector<std::pair<double, int>> scored;
   for (size_t i = 0; i < links_.size(); ++i) {
     const Link& l = links_[i];
-    const double unc =
-        el[l.receiver].poly.area * (l.f_max * el[l.source].b_max - l.f_min * el[l.source].b_min);
-    largest = std::max(largest, unc);
-    candidates.push_back({unc, static_cast<int>(i)});
+    const double unc = l.f_max * el[l.source].b_max - l.f_min * el[l.source].b_min;
+    const double score = weight[l.receiver] * unc;
+    if (!(score > 0)) continue;
+    largest = std::max(largest, score);
+    scored.push_back({score, static_cast<int>(i)});
   }
-  if (eps <= 0 || eps > largest) eps = largest / 2;
-  for (auto [unc, i] : candidates)
-    if (unc > eps && budget_left()) any |= split_element_link(i);
-  eps /= 2;
+  std::sort(scored.begin(), scored.end(), std::greater<>());
+  // The links holding the top of the uncertainty: within a factor of 4 of the largest, and at
+  // most half of all links per round, so that refinement stays proportionate.
+  const size_t cap = std::max<size_t>(64, links_.size() / 2);
+  for (size_t k = 0; k < scored.size() && k < cap; ++k) {
+    if (scored[k].first < largest / 4 || !budget_left()) break;
+    any |= split_element_link(scored[k].second);
+  }
+  eps = largest;
   stats_.seconds_refine += std::chrono::duration<double>(Clock::now() - t0).count();
   return any;
+}
+
+// Importance of each element (MATH.md 5, "model only what a scene needs"): how much one lux of
+// irradiance uncertainty at its points widens the unmet answers. Seeded by unmet points (their
+// links pass a source's radiosity width on with weight f_max) and unmet surfaces (area share),
+// and carried backwards through reflection (rho) and links (f_max) for a few bounces. The
+// result is summed over each subtree, since a link at an element serves all points below it.
+std::vector<double> Solver::importance(const SolveResult& current,
+                                       const std::set<std::string>& unmet_points,
+                                       const std::set<std::string>& unmet_grids) const {
+  const auto& el = tree_.elements();
+  const size_t n = el.size();
+  // Children always come after their parent: forward passes go down, backward ones up.
+  auto push_down = [&](std::vector<double>& w) {
+    for (size_t e = 0; e < n; ++e) {
+      if (el[e].leaf() || w[e] == 0) continue;
+      for (int c = el[e].first_child; c < el[e].first_child + 4; ++c)
+        w[c] += w[e] * el[c].poly.area / el[e].poly.area;
+      w[e] = 0;
+    }
+  };
+  auto sum_up = [&](std::vector<double>& w) {
+    for (size_t e = n; e-- > 0;) {
+      if (el[e].leaf()) continue;
+      w[e] = 0;
+      for (int c = el[e].first_child; c < el[e].first_child + 4; ++c) w[e] += w[c];
+    }
+  };
+  std::vector<double> delta_b(n, 0), delta_h(n, 0), w_h(n, 0);
+  for (size_t p = 0; p < points_.size(); ++p) {
+    const bool unmet = points_[p].grid < 0
+                           ? unmet_points.count(points_[p].id) > 0
+                           : unmet_grids.count(scene_.grids[points_[p].grid].id) > 0;
+    if (!unmet) continue;
+    for (int li : links_of_point_[p]) delta_b[point_links_[li].source] += point_links_[li].f_max;
+  }
+  for (const SurfaceResult& sr : current.surfaces) {
+    if (sr.target_met || !(sr.area_m2 > 0)) continue;
+    for (size_t e = 0; e < n; ++e) {
+      if (el[e].leaf() && scene_.surfaces[el[e].surface].id == sr.id)
+        delta_h[e] += el[e].poly.area / sr.area_m2;
+    }
+  }
+  constexpr int kBounces = 4;
+  for (int bounce = 0; bounce < kBounces; ++bounce) {
+    push_down(delta_b);  // a source's radiosity width is the spread over its leaves
+    for (size_t e = 0; e < n; ++e) {
+      if (!el[e].leaf()) continue;
+      delta_h[e] += scene_.surfaces[el[e].surface].reflectance * delta_b[e];
+      w_h[e] += delta_h[e];
+    }
+    sum_up(delta_h);  // a link at an element serves every point below it
+    std::fill(delta_b.begin(), delta_b.end(), 0.0);
+    for (const Link& l : links_) delta_b[l.source] += delta_h[l.receiver] * l.f_max;
+    std::fill(delta_h.begin(), delta_h.end(), 0.0);
+  }
+  sum_up(w_h);
+  return w_h;
 }
 
 absl::StatusOr<SolveResult> Solver::run() {
