@@ -27,6 +27,7 @@ luxbound_test(element_occlusion_test engine/visibility/element_occlusion_test.cp
 luxbound_test(point_occlusion_test engine/visibility/point_occlusion_test.cpp)
 luxbound_test(element_tree_test engine/hierarchy/element_tree_test.cpp)
 luxbound_test(solver_test engine/solve/solver_test.cpp)
+luxbound_test(solver_hard_cases_test engine/solve/solver_hard_cases_test.cpp)
 luxbound_test(bound_validity_sweep_test engine/bounds/bound_validity_sweep_test.cpp)
 luxbound_test(concavity_counterexample_test engine/bounds/concavity_counterexample_test.cpp)
 
