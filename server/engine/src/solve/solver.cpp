@@ -471,8 +471,12 @@ SolveResult Solver::results() const {
 bool Solver::budget_left() const {
   const Budget& b = targets_.budget;
   const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
-  return static_cast<int64_t>(tree_.elements().size()) < b.max_elements &&
-         static_cast<int64_t>(links_.size() + point_links_.size()) < b.max_links &&
+  const int64_t elements = static_cast<int64_t>(tree_.elements().size());
+  const int64_t links = static_cast<int64_t>(links_.size() + point_links_.size());
+  // Memory, estimated from the two big tables (each link also holds a few candidates).
+  const int64_t bytes = elements * static_cast<int64_t>(sizeof(Element) + 4 * sizeof(Vec3)) +
+                        links * static_cast<int64_t>(sizeof(Link) + 4 * sizeof(int));
+  return elements < b.max_elements && links < b.max_links && bytes < b.max_memory_bytes &&
          seconds < b.max_seconds;
 }
 
