@@ -38,9 +38,10 @@ demo: deps build
 # Benchmarks run from their own Release (-O3) tree: the default tree is RelWithDebInfo.
 bench: deps
 	cmake -S . -B $(BENCH_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release
-	cmake --build $(BENCH_DIR) -j $(JOBS) --target luxbound-bench-formfactor luxbound-bench-bounds
+	cmake --build $(BENCH_DIR) -j $(JOBS) --target luxbound-bench-formfactor luxbound-bench-bounds luxbound-bench-speed-vs-error
 	$(BENCH_DIR)/bin/luxbound-bench-formfactor
 	$(BENCH_DIR)/bin/luxbound-bench-bounds
+	$(BENCH_DIR)/bin/luxbound-bench-speed-vs-error --out bench/results
 
 clean:
 	rm -rf $(BUILD_DIR) $(BENCH_DIR)

@@ -1,4 +1,5 @@
-# Microbenchmarks (Google Benchmark). `make bench` runs both binaries; see bench/README.md.
+# Benchmarks: two Google Benchmark programs and the speed-against-error harness. `make bench`
+# runs all three; see bench/README.md.
 find_package(benchmark REQUIRED)
 
 function(luxbound_bench name src)
@@ -9,3 +10,12 @@ endfunction()
 
 luxbound_bench(luxbound-bench-formfactor form_factor_bench.cpp)
 luxbound_bench(luxbound-bench-bounds bounds_bench.cpp)
+
+# Speed against error of the solver: a plain program, not Google Benchmark (README.md).
+add_executable(luxbound-bench-speed-vs-error speed_vs_error.cpp)
+target_link_libraries(luxbound-bench-speed-vs-error
+  PRIVATE luxbound_client_core luxbound_engine luxbound_flags)
+target_compile_definitions(luxbound-bench-speed-vs-error PRIVATE
+  LUXBOUND_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  LUXBOUND_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LUXBOUND_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
