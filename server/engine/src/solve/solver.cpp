@@ -104,7 +104,7 @@ class Solver {
   std::vector<const Link*> links_reaching(int leaf) const;
   SolveResult results() const;
   bool meets(const Range& r) const;
-  bool refine_round(const SolveResult& current, double& eps);
+  bool refine_round(const SolveResult& current);
   std::vector<double> importance(const SolveResult& current,
                                  const std::set<std::string>& unmet_points,
                                  const std::set<std::string>& unmet_grids) const;
@@ -540,10 +540,10 @@ bool Solver::split_element_link(int index) {
 }
 
 // One round of refinement where a requested answer is still too uncertain. Point links are
-// split when their own uncertainty is a large share of the point's; element links when the
-// energy they leave uncertain, A_r (Fmax Bmax - Fmin Bmin), exceeds eps (MATH.md 4), only for
-// receivers that matter (sources, whose bounds feed every answer, and requested surfaces).
-bool Solver::refine_round(const SolveResult& current, double& eps) {
+// split when their own uncertainty is a large share of the point's; element links are ranked
+// by their uncertainty Fmax Bmax - Fmin Bmin times the importance of their receiver for the
+// unmet answers, and the top of that ranking is split.
+bool Solver::refine_round(const SolveResult& current) {
   const auto& el = tree_.elements();
   const auto t0 = Clock::now();
   bool any = false;
@@ -593,7 +593,6 @@ bool Solver::refine_round(const SolveResult& current, double& eps) {
     if (scored[k].first < largest / 4 || !budget_left()) break;
     any |= split_element_link(scored[k].second);
   }
-  eps = largest;
   stats_.seconds_refine += std::chrono::duration<double>(Clock::now() - t0).count();
   return any;
 }
@@ -659,7 +658,6 @@ std::vector<double> Solver::importance(const SolveResult& current,
 absl::StatusOr<SolveResult> Solver::run() {
   if (auto s = select_outputs(); !s.ok()) return s;
   link_initial();
-  double eps = 0;
   SolveResult current;
   for (int round = 0;; ++round) {
     iterate_bounds();
@@ -688,7 +686,7 @@ absl::StatusOr<SolveResult> Solver::run() {
     }
     if (options_.cancel && options_.cancel->load()) return absl::CancelledError("solve cancelled");
     if (current.all_targets_met || !budget_left()) break;
-    if (!refine_round(current, eps)) break;
+    if (!refine_round(current)) break;
   }
   current.stats.seconds_total = std::chrono::duration<double>(Clock::now() - start_).count();
   return current;
