@@ -10,6 +10,43 @@ namespace {
 
 // Every claim of element_shadow checked by brute force: segments from a grid of receiver
 // points to a grid of source points, against the occluder.
+// The minimal emitter left after cutting off a partial occluder's penumbra is visible from
+// every receiver point: no sampled segment to it is blocked.
+TEST(ElementOcclusion, MinimalEmitterIsFullyVisible) {
+  testing::RandomGeometry rg(78);
+  int checked = 0;
+  for (int trial = 0; trial < 3000 && checked < 300; ++trial) {
+    const auto r = make_convex_polygon(
+        rg.convex_polygon({0, 0, 0}, {0, 0, 1}, rg.integer(3, 4), rg.log_uniform(0.02, 0.5), 1));
+    const auto s = make_convex_polygon(rg.convex_polygon(
+        {rg.uniform(-0.5, 0.5), rg.uniform(-0.5, 0.5), 2}, {0, 0, -1}, 4, rg.uniform(0.1, 0.8), 1));
+    const auto o = make_convex_polygon(rg.convex_polygon(
+        {rg.uniform(-0.6, 0.6), rg.uniform(-0.6, 0.6), rg.uniform(0.3, 1.7)}, rg.unit_vector(),
+        rg.integer(3, 5), rg.log_uniform(0.05, 0.5), rg.uniform(0.2, 1)));
+    if (!r.ok() || !s.ok() || !o.ok()) continue;
+    std::vector<Vec3> pen;
+    if (element_shadow(*r, *s, *o, &pen) != ElementShadow::kPartial) continue;
+    const auto inner = minimal_emitter(*s, {pen});
+    if (!inner) continue;
+    ++checked;
+    EXPECT_LE(inner->area, s->area * (1 + 1e-12));
+    for (const Vec3& x : r->vertices) {
+      for (int i = 0; i <= 8; ++i) {
+        for (int j = 0; j <= 8; ++j) {
+          // Points of the inner polygon: fan combinations of its vertices.
+          const auto& v = inner->vertices;
+          const Vec3 y =
+              v[0] * (1 - i / 8.0) + (v[1] * (1 - j / 8.0) + v[2] * (j / 8.0)) * (i / 8.0);
+          ASSERT_FALSE(testing::segment_blocked(x, y, *o)) << "trial " << trial;
+          const Vec3 x_mid = (r->vertices[0] + r->vertices[1] + r->vertices[2]) / 3.0;
+          ASSERT_FALSE(testing::segment_blocked(x_mid, y, *o)) << "trial " << trial;
+        }
+      }
+    }
+  }
+  EXPECT_GE(checked, 100);
+}
+
 TEST(ElementOcclusion, ClaimsHoldUnderBruteForceSampling) {
   testing::RandomGeometry rg(77);
   int full = 0, none = 0, partial = 0;

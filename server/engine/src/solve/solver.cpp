@@ -229,14 +229,21 @@ void Solver::compute_link(Link& l, const std::vector<int>& parent_candidates, bo
   // Projections from the receiver's vertices drop occluders that hide nothing and find
   // sources hidden from the whole receiver (element_occlusion.h).
   std::vector<int> blocking;
+  std::vector<std::vector<Vec3>> penumbras;
+  bool unknown = false;
   for (int o : l.candidates) {
-    const ElementShadow shadow = element_shadow(r.poly, src.poly, tree_.elements()[o].poly);
+    std::vector<Vec3> penumbra;
+    const ElementShadow shadow =
+        element_shadow(r.poly, src.poly, tree_.elements()[o].poly, &penumbra);
     if (shadow == ElementShadow::kFull) {
       l.f_min = l.f_max = l.f_est = 0;
       l.candidates.clear();
       return;
     }
-    if (shadow != ElementShadow::kNone) blocking.push_back(o);
+    if (shadow == ElementShadow::kNone) continue;
+    blocking.push_back(o);
+    if (shadow == ElementShadow::kUnknown) unknown = true;
+    if (shadow == ElementShadow::kPartial) penumbras.push_back(std::move(penumbra));
   }
   l.candidates = std::move(blocking);
   const auto b = form_factor_bounds(r.poly, src.poly, method_);
@@ -245,10 +252,17 @@ void Solver::compute_link(Link& l, const std::vector<int>& parent_candidates, bo
   l.f_est = std::clamp(point_form_factor(r.centre, r.poly.normal, src.poly, Derivatives::kNone).F,
                        l.f_min, l.f_max);
   if (!l.candidates.empty()) {
-    // Possibly partly hidden: only the unoccluded upper bound survives. (Minimal and maximal
-    // emitters, MATH.md 3.2-3.4, would tighten this.)
+    // Possibly partly hidden: the unoccluded upper bound stays (a maximal emitter would
+    // tighten it); the lower bound comes from the minimal emitter, visible from every
+    // receiver point, when every blocker's penumbra is known.
     l.f_min = 0;
-    l.f_est *= 0.5;
+    if (!unknown) {
+      if (const auto inner = minimal_emitter(src.poly, penumbras)) {
+        const auto bi = form_factor_bounds(r.poly, *inner, method_);
+        if (bi.ok()) l.f_min = std::min(bi->min, l.f_max);
+      }
+    }
+    l.f_est = (l.f_min + l.f_est) / 2;
   }
 }
 

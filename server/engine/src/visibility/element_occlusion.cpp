@@ -22,7 +22,7 @@ bool well_inside(const Polygon2& convex_ccw, const Vec2& q, double margin) {
 }  // namespace
 
 ElementShadow element_shadow(const ConvexPolygon& r, const ConvexPolygon& s,
-                             const ConvexPolygon& occ) {
+                             const ConvexPolygon& occ, std::vector<Vec3>* penumbra) {
   const Vec3 ns = s.normal;
   // Only the occluder's part in front of the source and in front of the receiver can block.
   VertexBuffer<double> a, b;
@@ -63,6 +63,10 @@ ElementShadow element_shadow(const ConvexPolygon& r, const ConvexPolygon& s,
     pen = clip_half_plane(pen, w, dot(w, hull[i]) - tol * std::hypot(e.x, e.y));
   }
   if (pen.size() < 3 || signed_area(pen) <= 0) return ElementShadow::kNone;
+  if (penumbra) {
+    penumbra->clear();
+    for (const Vec2& q : pen) penumbra->push_back(f.from_plane(q, o));
+  }
   // Umbra: the source well inside every vertex's projection.
   for (const Polygon2& p : per_vertex) {
     if (p.size() < 3) return ElementShadow::kPartial;
@@ -70,6 +74,44 @@ ElementShadow element_shadow(const ConvexPolygon& r, const ConvexPolygon& s,
       if (!well_inside(p, q, tol)) return ElementShadow::kPartial;
   }
   return ElementShadow::kFull;
+}
+
+std::optional<ConvexPolygon> minimal_emitter(const ConvexPolygon& s,
+                                             const std::vector<std::vector<Vec3>>& penumbras) {
+  const TangentFrame f = TangentFrame::from_normal(s.normal);
+  const Vec3 o = s.vertices[0];
+  Polygon2 keep;
+  for (const Vec3& v : s.vertices) keep.push_back(f.to_plane(v, o));
+  double scale = 0;
+  for (const Vec2& q : keep) scale = std::max({scale, std::fabs(q.x), std::fabs(q.y)});
+  const double margin = 1e-9 * scale;  // stay clear of each penumbra by more than rounding
+  for (const auto& pen3 : penumbras) {
+    Polygon2 pen;
+    for (const Vec3& v : pen3) pen.push_back(f.to_plane(v, o));
+    if (signed_area(pen) < 0) std::reverse(pen.begin(), pen.end());
+    Polygon2 best;
+    double best_area = 0;
+    for (size_t i = 0; i < pen.size(); ++i) {
+      const Vec2 a = pen[i], e = pen[(i + 1) % pen.size()] - a;
+      const double len = std::hypot(e.x, e.y);
+      if (!(len > 0)) continue;
+      // The right of edge i (outside the counter-clockwise penumbra), `margin` away from it.
+      const Vec2 w{e.y / len, -e.x / len};
+      Polygon2 part = clip_half_plane(keep, w, dot(w, a) + margin);
+      const double area = part.size() >= 3 ? signed_area(part) : 0;
+      if (area > best_area) {
+        best_area = area;
+        best = std::move(part);
+      }
+    }
+    if (!(best_area > 0)) return std::nullopt;
+    keep = std::move(best);
+  }
+  std::vector<Vec3> v3;
+  for (const Vec2& q : keep) v3.push_back(f.from_plane(q, o));
+  auto p = make_convex_polygon(v3);
+  if (!p.ok()) return std::nullopt;
+  return *std::move(p);
 }
 
 }  // namespace luxbound

@@ -2,6 +2,7 @@
 // candidate occluder projected from every receiver vertex onto the source plane.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <utility>
 #include <vector>
@@ -21,7 +22,15 @@ enum class ElementShadow {
 // point (a central projection maps the convex receiver onto the hull of its vertices'
 // images); Umbra(T) = S ∩ (∩_j P_j(T)) is hidden from all of them (T's shadow cast from a
 // fixed source point is convex).
+// `penumbra`, when not null, receives Penumbra(T) (in the source's plane) for kPartial.
 ElementShadow element_shadow(const ConvexPolygon& receiver, const ConvexPolygon& source,
-                             const ConvexPolygon& occluder);
+                             const ConvexPolygon& occluder,
+                             std::vector<Vec3>* penumbra = nullptr);
+
+// The minimal emitter (MATH.md 3.4): a convex part of the source outside every penumbra, so
+// visible from every receiver point. Each penumbra is cut off by the half-plane through one
+// of its edges that keeps the most area. nullopt when nothing is left.
+std::optional<ConvexPolygon> minimal_emitter(const ConvexPolygon& source,
+                                             const std::vector<std::vector<Vec3>>& penumbras);
 
 }  // namespace luxbound
