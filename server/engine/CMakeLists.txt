@@ -15,6 +15,7 @@ add_library(luxbound_engine
   src/visibility/ray_scene.cpp
   src/hierarchy/element_tree.cpp
   src/solve/knapsack.cpp
+  src/solve/leaf_gathering.cpp
   src/solve/solver.cpp
 )
 target_include_directories(luxbound_engine PUBLIC include PRIVATE .)

@@ -1,6 +1,7 @@
 // Bound validity: every method's [min, max] (and linear bounds) against F sampled densely on
 // the receiver (vertices, 33 points per edge, a 33x33 interior grid), over random pairs.
-// LUXBOUND_SWEEP_PAIRS sets the number of pairs (make test runs 10^5).
+// LUXBOUND_SWEEP_PAIRS sets the number of pairs (make test runs 10^5); the linear bounds over
+// the elements below each receiver are checked on a fifth of them.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -141,6 +142,75 @@ TEST(BoundValiditySweep, NoGuaranteedMethodIsViolated) {
   EXPECT_EQ(violated[BoundMethod::kSimple], 0);
   // The sampled baseline is not a bound; the sweep must be able to show it.
   EXPECT_GT(violated[BoundMethod::kLischinski], 0);
+}
+
+// The four children of a triangle or quad by midpoint subdivision, as the element tree makes.
+std::vector<std::vector<Vec3>> children_of(const std::vector<Vec3>& v) {
+  auto mid = [](const Vec3& a, const Vec3& b) { return (a + b) * 0.5; };
+  if (v.size() == 3) {
+    const Vec3 m01 = mid(v[0], v[1]), m12 = mid(v[1], v[2]), m20 = mid(v[2], v[0]);
+    return {{v[0], m01, m20}, {m01, v[1], m12}, {m20, m12, v[2]}, {m01, m12, m20}};
+  }
+  const Vec3 m01 = mid(v[0], v[1]), m12 = mid(v[1], v[2]), m23 = mid(v[2], v[3]),
+             m30 = mid(v[3], v[0]), c = (v[0] + v[1] + v[2] + v[3]) / 4.0;
+  return {{v[0], m01, c, m30}, {m01, v[1], m12, c}, {c, m12, v[2], m23}, {m30, c, m23, v[3]}};
+}
+
+// Linear bounds evaluated over the elements below the receiver (what the solver gathers
+// with): children, grandchildren and one great-grandchild of each, against F sampled on each.
+TEST(BoundValiditySweep, LinearBoundsHoldOnEveryElementBelowTheReceiver) {
+  const int pairs = std::max(1, sweep_size() / 5);
+  RandomGeometry rg(2024);
+  int with_linear = 0, regions = 0, violated = 0, tighter = 0;
+  double width_ratio_sum = 0;
+  for (int i = 0; i < pairs; ++i) {
+    const PairCase c = testing::random_pair(rg, i);
+    auto receiver = make_convex_polygon(c.receiver, "receiver");
+    auto emitter = make_convex_polygon(c.emitter, "emitter");
+    if (!receiver.ok() || !emitter.ok()) continue;
+    const auto b = form_factor_bounds(*receiver, *emitter, BoundMethod::kLinear);
+    ASSERT_TRUE(b.ok()) << b.status();
+    if (!b->linear_error) continue;
+    ++with_linear;
+    std::vector<std::vector<Vec3>> below;
+    for (const auto& child : children_of(receiver->vertices)) {
+      below.push_back(child);
+      for (const auto& grandchild : children_of(child)) {
+        below.push_back(grandchild);
+        below.push_back(children_of(grandchild)[i % 4]);
+      }
+    }
+    for (const auto& region : below) {
+      const FormFactorBounds::Interval in = b->over_region(*receiver, region);
+      ASSERT_TRUE(b->min <= in.lower && in.lower <= in.upper && in.upper <= b->max) << describe(c);
+      ++regions;
+      tighter += in.upper - in.lower < 0.5 * (b->max - b->min);
+      if (b->max > b->min) width_ratio_sum += (in.upper - in.lower) / (b->max - b->min);
+      bool bad = false;
+      for (const Vec3& p : dense_samples(region)) {
+        const PointFormFactor f =
+            point_form_factor(p, receiver->normal, *emitter, Derivatives::kNone);
+        if (f.singular) continue;
+        if (f.F + f.abs_error < in.lower || f.F - f.abs_error > in.upper) {
+          if (!bad) {
+            ADD_FAILURE() << "F=" << f.F << " not in [" << in.lower << ", " << in.upper
+                          << "] over a region below " << describe(c);
+          }
+          bad = true;
+        }
+      }
+      violated += bad;
+    }
+  }
+  std::printf(
+      "linear bounds below the receiver: %d pairs with linear bounds, %d regions, "
+      "%d violated, %.1f%% at most half as wide as [min, max], mean width ratio %.3f\n",
+      with_linear, regions, violated, 100.0 * tighter / std::max(1, regions),
+      width_ratio_sum / std::max(1, regions));
+  EXPECT_GT(with_linear, pairs / 50) << "too few concave pairs to test anything";
+  EXPECT_EQ(violated, 0);
+  // The point of evaluating per element: deep elements get much narrower ranges.
+  EXPECT_GT(tighter, regions / 2);
 }
 
 }  // namespace

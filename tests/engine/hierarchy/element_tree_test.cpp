@@ -37,6 +37,11 @@ TEST(ElementTree, SubdivisionPreservesAreaAndOrientation) {
       EXPECT_EQ(tree.elements()[c].parent, r);
     }
     EXPECT_NEAR(sum, area, 1e-12 * area);
+    // A second split of the same element would orphan its children (and their links).
+    const size_t count = tree.elements().size();
+    EXPECT_FALSE(tree.subdivide(r));
+    EXPECT_EQ(tree.elements()[r].first_child, first);
+    EXPECT_EQ(tree.elements().size(), count);
   }
 }
 

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <map>
 
 #include "luxbound/form_factor.h"
 #include "luxbound/solve.h"
@@ -153,7 +155,8 @@ TEST(Solver, EnergyBalanceInAClosedRoom) {
 
 TEST(Solver, ResultsDoNotDependOnTheThreadCount) {
   // A closed room with an occluder and a grid: parallel link computation and Jacobi bound
-  // sweeps must give bit-identical ranges for any number of threads.
+  // sweeps (and, with linear bounds, the per-leaf terms) must give bit-identical ranges for any
+  // number of threads.
   Scene scene;
   const auto faces = box_faces(3, 2, 2.5);
   const char* names[] = {"floor", "ceiling", "x0", "x1", "y0", "y1"};
@@ -162,32 +165,35 @@ TEST(Solver, ResultsDoNotDependOnTheThreadCount) {
   const std::vector<Vec3> table{{1, 0.5, 0.7}, {2, 0.5, 0.7}, {2, 1.5, 0.7}, {1, 1.5, 0.7}};
   scene.surfaces.push_back(surface("table", {table}, 0.3, 0));
   scene.grids.push_back({"grid", {0.2, 0.2, 0.8}, {2.6, 0, 0}, {0, 1.6, 0}, 5, 3, {0, 0, 1}});
-  Targets t;
-  t.max_relative_width = 0.05;
-  t.budget.max_elements = 3000;
-  t.budget.max_seconds = 60;
-  std::vector<SolveResult> results;
-  for (int threads : {1, 2, 3}) {
-    SolveOptions o;
-    o.threads = threads;
-    auto r = solve(scene, t, o);
-    ASSERT_TRUE(r.ok()) << r.status();
-    results.push_back(*r);
-  }
-  for (size_t k = 1; k < results.size(); ++k) {
-    ASSERT_EQ(results[k].stats.elements, results[0].stats.elements);
-    ASSERT_EQ(results[k].stats.links, results[0].stats.links);
-    ASSERT_EQ(results[k].grids.size(), 1u);
-    const auto& a = results[0].grids[0].cells;
-    const auto& b = results[k].grids[0].cells;
-    ASSERT_EQ(a.size(), b.size());
-    for (size_t c = 0; c < a.size(); ++c) {
-      EXPECT_EQ(a[c].lower, b[c].lower) << c;
-      EXPECT_EQ(a[c].upper, b[c].upper) << c;
-      EXPECT_EQ(a[c].estimate, b[c].estimate) << c;
+  for (Criterion criterion : {Criterion::kExhaustive, Criterion::kExhaustiveLinear}) {
+    Targets t;
+    t.criterion = criterion;
+    t.max_relative_width = 0.05;
+    t.budget.max_elements = 3000;
+    t.budget.max_seconds = 60;
+    std::vector<SolveResult> results;
+    for (int threads : {1, 2, 3}) {
+      SolveOptions o;
+      o.threads = threads;
+      auto r = solve(scene, t, o);
+      ASSERT_TRUE(r.ok()) << r.status();
+      results.push_back(*r);
     }
+    for (size_t k = 1; k < results.size(); ++k) {
+      ASSERT_EQ(results[k].stats.elements, results[0].stats.elements);
+      ASSERT_EQ(results[k].stats.links, results[0].stats.links);
+      ASSERT_EQ(results[k].grids.size(), 1u);
+      const auto& a = results[0].grids[0].cells;
+      const auto& b = results[k].grids[0].cells;
+      ASSERT_EQ(a.size(), b.size());
+      for (size_t c = 0; c < a.size(); ++c) {
+        EXPECT_EQ(a[c].lower, b[c].lower) << c;
+        EXPECT_EQ(a[c].upper, b[c].upper) << c;
+        EXPECT_EQ(a[c].estimate, b[c].estimate) << c;
+      }
+    }
+    EXPECT_GT(results[0].stats.refinement_rounds, 1) << "the test needs a few rounds of splits";
   }
-  EXPECT_GT(results[0].stats.refinement_rounds, 1) << "the test needs a few rounds of splits";
 }
 
 // Exact direct illuminance behind an occluder: M (F(emitter) - F(emitter ∩ shadow)), the
@@ -253,6 +259,91 @@ TEST(Solver, OccluderRangesContainTheExactShadowedValues) {
   }
   // From a point, one occluder's shadow is computed exactly: every range meets 2 lux.
   EXPECT_EQ(met, static_cast<int>(r.points.size()));
+}
+
+// Element ranges, not just point ranges, behind an occluder: every floor element's range holds
+// the exact shadowed value at its centre and vertices. The upper bounds of partly hidden
+// elements come from the maximal emitter, the lower ones from the minimal emitter; with
+// linear bounds, from the links' linear bounds evaluated on each element below them.
+TEST(Solver, ShadowedElementRangesContainTheExactValues) {
+  const double m = 1000;
+  Scene scene;
+  scene.surfaces.push_back(
+      surface("panel", {{{-0.5, -0.5, 2}, {-0.5, 0.5, 2}, {0.5, 0.5, 2}, {0.5, -0.5, 2}}}, 0, m));
+  const std::vector<Vec3> occ{{-0.3, -0.4, 1}, {0.4, -0.4, 1}, {0.4, 0.3, 1}, {-0.3, 0.3, 1}};
+  scene.surfaces.push_back(surface("blocker", {occ, {occ[3], occ[2], occ[1], occ[0]}}, 0, 0));
+  scene.surfaces.push_back(
+      surface("floor", {{{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}}}, 0, 0));
+  const ConvexPolygon panel = scene.surfaces[0].polygons[0];
+  for (Criterion c : {Criterion::kExhaustive, Criterion::kExhaustiveLinear}) {
+    Targets t;
+    t.criterion = c;
+    t.max_relative_width = 0.05;
+    t.outputs.surfaces = {"floor"};
+    t.budget.max_elements = 4000;
+    SolveOptions o;
+    o.keep_elements = true;
+    auto r = solve(scene, t, o);
+    ASSERT_TRUE(r.ok()) << r.status();
+    int floor_elements = 0;
+    for (const ElementSolution& e : r->elements) {
+      if (e.surface != 2) continue;
+      ++floor_elements;
+      std::vector<Vec3> at(e.vertices.begin(), e.vertices.end());
+      Vec3 centre;
+      for (const Vec3& v : e.vertices) centre += v / e.vertices.size();
+      at.push_back(centre);
+      for (const Vec3& p : at) {
+        const double exact = shadowed(p, panel, occ, m);
+        ASSERT_LE(e.irradiance_lux.lower, exact + 1e-9)
+            << "criterion " << int(c) << " at " << p.x << "," << p.y;
+        ASSERT_GE(e.irradiance_lux.upper, exact - 1e-9)
+            << "criterion " << int(c) << " at " << p.x << "," << p.y;
+      }
+    }
+    EXPECT_GT(floor_elements, 100) << "the floor should be refined";
+  }
+}
+
+// The linear variant refines differently: its links stay coarse where F is concave, and the
+// elements below them are split instead (MATH.md 2f), so for the same budget it has fewer
+// links per element; its element ranges hold the exact irradiance all the same.
+TEST(Solver, LinearBoundsNeedFewerLinksAndStayValid) {
+  const double m = 1000;
+  Scene scene;
+  scene.surfaces.push_back(
+      surface("panel", {{{-1, -1, 1}, {-1, 1, 1}, {1, 1, 1}, {1, -1, 1}}}, 0, m));
+  scene.surfaces.push_back(
+      surface("floor", {{{-1.5, -1.5, 0}, {1.5, -1.5, 0}, {1.5, 1.5, 0}, {-1.5, 1.5, 0}}}, 0, 0));
+  const ConvexPolygon panel = scene.surfaces[0].polygons[0];
+  std::map<Criterion, SolveResult> results;
+  for (Criterion c : {Criterion::kExhaustive, Criterion::kExhaustiveLinear}) {
+    Targets t;
+    t.criterion = c;
+    t.max_relative_width = 0.02;
+    t.outputs.surfaces = {"floor"};
+    t.budget.max_elements = 3000;
+    SolveOptions o;
+    o.keep_elements = true;
+    auto r = solve(scene, t, o);
+    ASSERT_TRUE(r.ok()) << r.status();
+    for (const ElementSolution& e : r->elements) {
+      if (e.surface != 1) continue;
+      for (const Vec3& p : e.vertices) {
+        const double exact = m * point_form_factor(p, {0, 0, 1}, panel, Derivatives::kNone).F;
+        ASSERT_LE(e.irradiance_lux.lower, exact + 1e-9);
+        ASSERT_GE(e.irradiance_lux.upper, exact - 1e-9);
+      }
+    }
+    results[c] = *r;
+  }
+  const SolveStats& ex = results[Criterion::kExhaustive].stats;
+  const SolveStats& lin = results[Criterion::kExhaustiveLinear].stats;
+  std::printf("exhaustive: %ld elements, %ld links; linear: %ld elements, %ld links\n",
+              static_cast<long>(ex.elements), static_cast<long>(ex.links),
+              static_cast<long>(lin.elements), static_cast<long>(lin.links));
+  EXPECT_LT(static_cast<double>(lin.links) / lin.elements,
+            0.8 * static_cast<double>(ex.links) / ex.elements);
 }
 
 TEST(Solver, RejectsBadTargetsAndUnknownOutputs) {

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <optional>
+#include <span>
 #include <string_view>
 
 #include "absl/status/statusor.h"
@@ -55,8 +56,18 @@ struct FormFactorBounds {
   double lower_at(const ConvexPolygon& receiver, const Vec3& p) const;
   double upper_at(const ConvexPolygon& receiver, const Vec3& p) const;
 
+  // Bounds valid at every point of `region`, a convex polygon inside the receiver (an element
+  // below it in the hierarchy): with linear bounds, the secant's least value at the region's
+  // vertices (F is concave there, so its minimum over the region is at a vertex) and the
+  // secant's greatest value over the region plus linear_error, both within [min, max];
+  // [min, max] otherwise, or for a region not inside the receiver.
+  struct Interval {
+    double lower = 0, upper = 0;
+  };
+  Interval over_region(const ConvexPolygon& receiver, std::span<const Vec3> region) const;
+
  private:
-  // S(p), or nullopt for a point outside the receiver.
+  // S(p), or nullopt for a point outside the receiver (both before the outward rounding).
   std::optional<double> secant_at(const ConvexPolygon& receiver, const Vec3& p) const;
 };
 

@@ -406,18 +406,33 @@ absl::StatusOr<FormFactorBounds> form_factor_bounds(const ConvexPolygon& receive
   return bounds_of(receiver, emitter, method, false);
 }
 
-std::optional<double> FormFactorBounds::secant_at(const ConvexPolygon& receiver,
-                                                  const Vec3& p) const {
-  const TangentFrame f = TangentFrame::from_normal(receiver.normal);
-  const Vec3& o = receiver.vertices[0];
-  std::array<Vec2, 4> v2{};
-  const int n = static_cast<int>(receiver.vertices.size());
-  for (int j = 0; j < n; ++j) v2[j] = f.to_plane(receiver.vertices[j], o);
-  const SecantFan fan = secant_fan(std::span<const Vec2>(v2.data(), n));
-  const Vec2 q = f.to_plane(p, o);
+namespace {
+
+// The receiver's secant fan in its tangent frame, for evaluating S at points.
+struct PlaneFan {
+  TangentFrame frame;
+  Vec3 origin;
+  SecantFan fan;
+  double scale = 0;  // the receiver's diameter in the plane
+
+  explicit PlaneFan(const ConvexPolygon& receiver)
+      : frame(TangentFrame::from_normal(receiver.normal)), origin(receiver.vertices[0]) {
+    std::array<Vec2, 4> v2{};
+    const int n = static_cast<int>(receiver.vertices.size());
+    for (int j = 0; j < n; ++j) v2[j] = frame.to_plane(receiver.vertices[j], origin);
+    fan = secant_fan(std::span<const Vec2>(v2.data(), n));
+    scale = diameter(Polygon2(v2.begin(), v2.begin() + n));
+  }
+  Vec2 to_plane(const Vec3& p) const { return frame.to_plane(p, origin); }
+};
+
+// S at q, interpolated in the fan triangle that contains q best: a point near a fan edge is
+// interpolated in its own triangle, never extrapolated from a neighbour's (the secant has a
+// kink there). nullopt for a point outside the receiver.
+std::optional<double> secant_value(const PlaneFan& f, const std::array<double, 9>& secant_F,
+                                   const Vec2& q) {
+  const SecantFan& fan = f.fan;
   const Vec2 a = fan.pts[fan.ring];
-  // The fan triangle that contains q best: a point near a fan edge is interpolated in its own
-  // triangle, never extrapolated from a neighbour's (the secant has a kink there).
   double best_inside = -std::numeric_limits<double>::infinity(), best_value = 0;
   for (int k = 0; k < fan.ring; ++k) {
     const int k1 = (k + 1) % fan.ring;
@@ -433,18 +448,87 @@ std::optional<double> FormFactorBounds::secant_at(const ConvexPolygon& receiver,
   }
   constexpr double kInside = -1e-9;  // barycentric tolerance for points on the boundary
   if (best_inside < kInside) return std::nullopt;
-  return best_value * (1 - kRelativeMargin);
+  return best_value;
+}
+
+// Where segment [p0, p1] meets segment [q0, q1] (ends included), if it does at one point.
+std::optional<Vec2> crossing(const Vec2& p0, const Vec2& p1, const Vec2& q0, const Vec2& q1) {
+  const Vec2 d = p1 - p0, e = q1 - q0;
+  const double den = cross(d, e);
+  if (!(std::fabs(den) > 1e-300)) return std::nullopt;  // parallel: the ends cover it
+  const double t = cross(q0 - p0, e) / den, u = cross(q0 - p0, d) / den;
+  constexpr double kEnds = 1e-12;
+  if (t < -kEnds || t > 1 + kEnds || u < -kEnds || u > 1 + kEnds) return std::nullopt;
+  return p0 + d * t;
+}
+
+bool inside_convex(std::span<const Vec2> poly, const Vec2& q, double tolerance) {
+  for (size_t j = 0; j < poly.size(); ++j) {
+    const Vec2& a = poly[j];
+    const Vec2& b = poly[(j + 1) % poly.size()];
+    if (cross(b - a, q - a) < -tolerance) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::optional<double> FormFactorBounds::secant_at(const ConvexPolygon& receiver,
+                                                  const Vec3& p) const {
+  const PlaneFan f(receiver);
+  return secant_value(f, secant_F, f.to_plane(p));
+}
+
+FormFactorBounds::Interval FormFactorBounds::over_region(const ConvexPolygon& receiver,
+                                                         std::span<const Vec3> region) const {
+  const Interval constant{min, max};
+  if (!linear_error || region.size() < 3 || region.size() > 4) return constant;
+  const PlaneFan f(receiver);
+  std::array<Vec2, 4> q{};
+  double lo = std::numeric_limits<double>::infinity(), hi = 0;
+  for (size_t j = 0; j < region.size(); ++j) {
+    q[j] = f.to_plane(region[j]);
+    const std::optional<double> s = secant_value(f, secant_F, q[j]);
+    if (!s) return constant;
+    lo = std::min(lo, *s);
+    hi = std::max(hi, *s);
+  }
+  // S is linear on each fan triangle, so its maximum over the region is at a vertex of the
+  // region cut by the fan: a region vertex (above), a fan point inside the region, or where a
+  // region edge crosses a spoke.
+  const std::span<const Vec2> poly(q.data(), region.size());
+  const SecantFan& fan = f.fan;
+  const double tolerance = 1e-12 * f.scale * f.scale;
+  for (int k = 0; k <= fan.ring; ++k) {
+    if (inside_convex(poly, fan.pts[k], tolerance)) hi = std::max(hi, secant_F[k]);
+  }
+  for (size_t j = 0; j < poly.size(); ++j) {
+    const Vec2& a = poly[j];
+    const Vec2& b = poly[(j + 1) % poly.size()];
+    for (int k = 0; k < fan.ring; ++k) {
+      const std::optional<Vec2> x = crossing(a, b, fan.pts[fan.ring], fan.pts[k]);
+      if (!x) continue;
+      const std::optional<double> s = secant_value(f, secant_F, *x);
+      if (!s) return constant;
+      hi = std::max(hi, *s);
+    }
+  }
+  Interval out;
+  out.lower = std::clamp(lo * (1 - kRelativeMargin), min, max);
+  out.upper = std::clamp((hi + *linear_error) * (1 + kRelativeMargin), out.lower, max);
+  return out;
 }
 
 double FormFactorBounds::lower_at(const ConvexPolygon& receiver, const Vec3& p) const {
   if (!linear_error) return min;
-  return std::max(min, secant_at(receiver, p).value_or(min));
+  const std::optional<double> s = secant_at(receiver, p);
+  return s ? std::max(min, *s * (1 - kRelativeMargin)) : min;
 }
 
 double FormFactorBounds::upper_at(const ConvexPolygon& receiver, const Vec3& p) const {
   if (!linear_error) return max;
   const std::optional<double> s = secant_at(receiver, p);
-  return s ? std::min(max, *s + *linear_error) : max;
+  return s ? std::min(max, (*s + *linear_error) * (1 + kRelativeMargin)) : max;
 }
 
 }  // namespace luxbound

@@ -35,7 +35,8 @@ int ElementTree::add(const ConvexPolygon& p, int surface, int parent, int root_p
 }
 
 bool ElementTree::subdivide(int index) {
-  const Element parent = elements_[index];  // copy: add() may reallocate
+  if (!elements_[index].leaf()) return false;  // its children would be orphaned
+  const Element parent = elements_[index];     // copy: add() may reallocate
   const auto& v = parent.poly.vertices;
   std::vector<std::vector<Vec3>> parts;
   if (v.size() == 4) {

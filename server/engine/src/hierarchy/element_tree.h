@@ -40,7 +40,8 @@ class ElementTree {
   const std::vector<int>& roots() const { return roots_; }
   int polygon_count() const { return polygon_count_; }
 
-  // Splits a leaf in four (midpoint subdivision); false when a child would be degenerate.
+  // Splits a leaf in four (midpoint subdivision); false when it is not a leaf or a child would
+  // be degenerate.
   bool subdivide(int e);
 
  private:

@@ -22,6 +22,8 @@
 #include "oneapi/tbb/task_arena.h"
 #include "src/hierarchy/element_tree.h"
 #include "src/solve/knapsack.h"
+#include "src/solve/leaf_gathering.h"
+#include "src/solve/link.h"
 #include "src/visibility/element_occlusion.h"
 #include "src/visibility/point_occlusion.h"
 #include "src/visibility/shaft.h"
@@ -40,20 +42,6 @@ constexpr double kPointShare = 0.05;
 // stopping earlier only leaves the ranges a little wider.
 constexpr double kRoundTolerance = 1e-5;
 constexpr double kFinalTolerance = 1e-9;
-
-struct Link {
-  int receiver = -1;  // element index, or point index for point links
-  int source = -1;    // element index
-  double f_min = 0, f_max = 0, f_est = 0;
-  std::vector<int> candidates;  // occluder elements that may block it
-
-  static Link between(int receiver, int source) {
-    Link l;
-    l.receiver = receiver;
-    l.source = source;
-    return l;
-  }
-};
 
 struct OutputPoint {
   std::string id;
@@ -135,6 +123,9 @@ class Solver {
     double form_factor = 0, source = 0;
   };
   RefinableUncertainty refinable(const Link& l) const;
+  // What ranks element links for splitting: their refinable uncertainty, or with Hanrahan's
+  // heuristic (MATH.md 4) what the link carries, F B, not how uncertain it is.
+  double split_score(const Link& l) const;
   std::optional<Split> plan_element_split(int index);
   // The children of every planned split, computed in parallel and installed in plan order, so
   // the result does not depend on the number of threads.
@@ -159,12 +150,13 @@ class Solver {
   std::vector<std::vector<int>> links_into_;      // per element, indices into links_
   std::vector<std::vector<int>> links_of_point_;  // per point, indices into point_links_
   std::vector<int> occluders_;                    // root elements that block light
+  LeafGathering gathering_;                       // per leaf, the links it gathers over
   SolveStats stats_;
   // Counted from parallel link computations; copied into the stats with the results.
   mutable std::atomic<int64_t> form_factor_evaluations_{0}, shaft_tests_{0};
   // Resident memory measured at the start of each refinement round, and the table sizes then.
   struct MemoryMark {
-    int64_t resident_bytes = 0, elements = 0, links = 0;
+    int64_t resident_bytes = 0, elements = 0, links = 0, terms_per_element = 0;
   } memory_;
   double seconds_per_link_ = 0;  // wall time per new link in the last apply_splits()
   tbb::task_arena arena_;
@@ -271,12 +263,12 @@ void Solver::compute_link(Link& l, const std::vector<int>& parent_candidates, bo
   // Projections from the receiver's vertices drop occluders that hide nothing and find
   // sources hidden from the whole receiver (element_occlusion.h).
   std::vector<int> blocking;
-  std::vector<std::vector<Vec3>> penumbras;
+  std::vector<std::vector<Vec3>> penumbras, umbras;
   bool unknown = false;
   for (int o : l.candidates) {
-    std::vector<Vec3> penumbra;
+    std::vector<Vec3> penumbra, umbra;
     const ElementShadow shadow =
-        element_shadow(r.poly, src.poly, tree_.elements()[o].poly, &penumbra);
+        element_shadow(r.poly, src.poly, tree_.elements()[o].poly, &penumbra, &umbra);
     if (shadow == ElementShadow::kFull) {
       l.f_min = l.f_max = l.f_est = 0;
       l.candidates.clear();
@@ -285,7 +277,10 @@ void Solver::compute_link(Link& l, const std::vector<int>& parent_candidates, bo
     if (shadow == ElementShadow::kNone) continue;
     blocking.push_back(o);
     if (shadow == ElementShadow::kUnknown) unknown = true;
-    if (shadow == ElementShadow::kPartial) penumbras.push_back(std::move(penumbra));
+    if (shadow == ElementShadow::kPartial) {
+      penumbras.push_back(std::move(penumbra));
+      if (!umbra.empty()) umbras.push_back(std::move(umbra));
+    }
   }
   l.candidates = std::move(blocking);
   const auto b = form_factor_bounds(r.poly, src.poly, method_);
@@ -293,10 +288,19 @@ void Solver::compute_link(Link& l, const std::vector<int>& parent_candidates, bo
   l.f_max = b.ok() ? b->max : 1;
   l.f_est = std::clamp(point_form_factor(r.centre, r.poly.normal, src.poly, Derivatives::kNone).F,
                        l.f_min, l.f_max);
+  if (b.ok() && b->linear_error) {
+    l.linear = std::make_unique<const FormFactorBounds>(*b);
+    l.linear_lower = l.candidates.empty();
+  }
   if (!l.candidates.empty()) {
-    // Possibly partly hidden: the unoccluded upper bound stays (a maximal emitter would
-    // tighten it); the lower bound comes from the minimal emitter, visible from every
-    // receiver point, when every blocker's penumbra is known.
+    // Possibly partly hidden (MATH.md 3): the upper bound from the maximal emitter, the
+    // source without what every receiver point has in umbra; the lower bound from the
+    // minimal emitter, visible from every receiver point, when every blocker's penumbra is
+    // known.
+    if (const auto outer = maximal_emitter(src.poly, umbras)) {
+      const auto bo = form_factor_bounds(r.poly, *outer, method_);
+      if (bo.ok()) l.f_max = std::min(l.f_max, bo->max);
+    }
     l.f_min = 0;
     if (!unknown) {
       if (const auto inner = minimal_emitter(src.poly, penumbras)) {
@@ -304,6 +308,7 @@ void Solver::compute_link(Link& l, const std::vector<int>& parent_candidates, bo
         if (bi.ok()) l.f_min = std::min(bi->min, l.f_max);
       }
     }
+    l.f_est = std::clamp(l.f_est, l.f_min, l.f_max);
     l.f_est = (l.f_min + l.f_est) / 2;
   }
 }
@@ -350,6 +355,7 @@ void Solver::iterate_bounds(double tolerance) {
     rho_max = std::max(rho_max, s.reflectance);
   }
   const double b_ceiling = e_max / (1 - rho_max);  // sup of B over the scene (MATH.md 4)
+  gathering_.update(tree_, links_, links_into_, arena_);
   std::vector<int> leaves;
   for (int i = 0; i < static_cast<int>(el.size()); ++i)
     if (el[i].leaf()) leaves.push_back(i);
@@ -387,9 +393,7 @@ void Solver::iterate_bounds(double tolerance) {
     double h_min, h_max, h_est, b_min, b_max, b_est;
   };
   std::vector<Next> next(leaves.size());
-  // Per leaf, the dual knapsack threshold, exact at the first sweep. A leaf gathers over the
-  // links of its ancestors too, walked each sweep rather than stored: a link high up serves
-  // every leaf below it, and lists per leaf would take gigabytes.
+  // Per leaf, the dual knapsack threshold, exact at the first sweep.
   std::vector<double> threshold(leaves.size(), 0);
   for (int it = 0; it < kMaxIterations; ++it) {
     parallel(leaves.size(), [&](size_t k) {
@@ -398,20 +402,27 @@ void Solver::iterate_bounds(double tolerance) {
       thread_local std::vector<KnapsackItem> items;
       items.clear();
       double h_min = 0, h_est = 0, dual = threshold[k];
+      auto gather = [&](int source, double f_min, double f_max, double f_est) {
+        const Element& src = el[source];
+        h_min += f_min * src.b_min;
+        h_est += f_est * src.b_est;
+        const KnapsackItem item{src.b_max, f_min, f_max};
+        if (it == 0) {
+          items.push_back(item);
+        } else {
+          dual += knapsack_dual_term(item, threshold[k]);
+        }
+      };
+      // Links into the leaf and its ancestors, walked rather than listed per leaf (a link high
+      // up serves every leaf below it); those with linear bounds through the leaf's own terms.
       for (int a = leaves[k]; a >= 0; a = el[a].parent) {
         for (int li : links_into_[a]) {
           const Link& l = links_[li];
-          const Element& src = el[l.source];
-          h_min += l.f_min * src.b_min;
-          h_est += l.f_est * src.b_est;
-          const KnapsackItem item{src.b_max, l.f_min, l.f_max};
-          if (it == 0) {
-            items.push_back(item);
-          } else {
-            dual += knapsack_dual_term(item, threshold[k]);
-          }
+          if (!l.linear) gather(l.source, l.f_min, l.f_max, l.f_est);
         }
       }
+      for (const GatherTerm& t : gathering_.terms(leaves[k]))
+        gather(t.source, t.f_min, t.f_max, t.f_est);
       double h_max = dual;
       if (it == 0) {
         const KnapsackBound kb = knapsack_upper(items);
@@ -560,10 +571,14 @@ bool Solver::budget_left(int64_t planned_links) const {
   const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
   const int64_t elements = static_cast<int64_t>(tree_.elements().size());
   const int64_t links = static_cast<int64_t>(links_.size() + point_links_.size()) + planned_links;
-  // Memory: the growth since the last measurement, estimated from the two big tables (each
-  // element has its vertices and link list, each link a few candidates and a list entry).
-  const int64_t element_bytes = sizeof(Element) + 4 * sizeof(Vec3) + 2 * sizeof(std::vector<int>);
-  const int64_t link_bytes = sizeof(Link) + 5 * sizeof(int);
+  // Memory: the growth since the last measurement, estimated from the big tables (each
+  // element has its vertices, link list and gather terms, each link a few candidates, a list
+  // entry and, with linear bounds, a copy of them).
+  const int64_t element_bytes =
+      sizeof(Element) + 4 * sizeof(Vec3) + 3 * sizeof(std::vector<int>) +
+      memory_.terms_per_element * static_cast<int64_t>(sizeof(GatherTerm));
+  const int64_t link_bytes = sizeof(Link) + 5 * sizeof(int) +
+                             (method_ == BoundMethod::kLinear ? sizeof(FormFactorBounds) + 16 : 0);
   const int64_t bytes = memory_.resident_bytes + (elements - memory_.elements) * element_bytes +
                         (links - memory_.links) * link_bytes;
   // Time: what the planned links will take to compute, at the last round's rate per link.
@@ -586,9 +601,18 @@ Solver::RefinableUncertainty Solver::refinable(const Link& l) const {
   const auto& el = tree_.elements();
   const Element& s = el[l.source];
   RefinableUncertainty u;
-  u.form_factor = (l.f_max - l.f_min) * s.b_max;
+  // With linear bounds, the elements below the receiver see only the linear error plus their
+  // own spread of F, which splitting them (not the link) removes: see refine_round().
+  const double width = l.f_max - l.f_min;
+  u.form_factor = (l.linear ? std::min(width, *l.linear->linear_error) : width) * s.b_max;
   if (!s.leaf()) u.source = l.f_min * std::max(0.0, s.b_max - s.b_min - s.b_leaf_width);
   return u;
+}
+
+double Solver::split_score(const Link& l) const {
+  if (targets_.criterion == Criterion::kHanrahan) return l.f_est * tree_.elements()[l.source].b_est;
+  const RefinableUncertainty u = refinable(l);
+  return u.form_factor + u.source;
 }
 
 std::optional<Solver::Split> Solver::plan_element_split(int index) {
@@ -639,6 +663,7 @@ void Solver::apply_splits(const std::vector<Split>& splits) {
       continue;
     }
     // The children take the parent's place in its receiver's list.
+    gathering_.mark_changed(links_[sp.index].receiver);
     auto& list = links_into_[links_[sp.index].receiver];
     list.erase(std::remove(list.begin(), list.end(), sp.index), list.end());
     for (int c = 0; c < 4; ++c) {
@@ -669,6 +694,7 @@ bool Solver::refine_round(const SolveResult& current) {
   std::set<std::string> unmet_grid_ids;
   for (int g : unmet_grids) unmet_grid_ids.insert(current.grids[g].id);
   std::vector<Split> splits;
+  int mesh_splits = 0;
   for (size_t p = 0; p < points_.size(); ++p) {
     const bool unmet = points_[p].grid < 0
                            ? unmet_points.count(points_[p].id) > 0
@@ -697,26 +723,48 @@ bool Solver::refine_round(const SolveResult& current) {
   double largest = 0;
   std::vector<std::pair<double, int>> scored;
   for (size_t i = 0; i < links_.size(); ++i) {
-    const RefinableUncertainty u = refinable(links_[i]);
-    const double score = weight[links_[i].receiver] * (u.form_factor + u.source);
+    const double score = weight[links_[i].receiver] * split_score(links_[i]);
     if (!(score > 0)) continue;
     largest = std::max(largest, score);
     scored.push_back({score, static_cast<int>(i)});
   }
+  // Leaves under links with linear bounds: splitting the leaf narrows what it gathers from
+  // those links without new links (index -1 - leaf in the ranking).
+  if (method_ == BoundMethod::kLinear) {
+    const auto& el = tree_.elements();
+    for (size_t e = 0; e < el.size(); ++e) {
+      if (!el[e].leaf() || !(weight[e] > 0)) continue;
+      double splittable = 0;
+      for (const GatherTerm& t : gathering_.terms(static_cast<int>(e)))
+        splittable += t.splittable * el[t.source].b_max;
+      const double score = weight[e] * splittable;
+      if (!(score > 0)) continue;
+      largest = std::max(largest, score);
+      scored.push_back({score, -1 - static_cast<int>(e)});
+    }
+  }
   std::sort(scored.begin(), scored.end(), std::greater<>());
-  // The links holding the top of the uncertainty: those within a factor of 8 of the largest,
-  // but at least 1/16 and at most 1/3 of all links per round, so that each round (a bound
+  // The top of the uncertainty: the candidates within a factor of 8 of the largest, but at
+  // least 1/16 and at most 1/3 of the number of links per round, so that each round (a bound
   // iteration over every link) buys a proportionate step.
   const size_t floor_count = std::max<size_t>(64, links_.size() / 16);
   const size_t cap = std::max<size_t>(floor_count, links_.size() / 3);
   for (size_t k = 0; k < scored.size() && k < cap; ++k) {
     if ((scored[k].first < largest / 8 && k >= floor_count) || !budget_left(3 * splits.size()))
       break;
+    if (scored[k].second < 0) {
+      const int leaf = -1 - scored[k].second;
+      if (tree_.elements()[leaf].poly.diameter >= options_.min_element_size_m &&
+          tree_.subdivide(leaf)) {
+        ++mesh_splits;
+      }
+      continue;
+    }
     if (auto sp = plan_element_split(scored[k].second)) splits.push_back(*sp);
   }
   apply_splits(splits);
   stats_.seconds_refine += std::chrono::duration<double>(Clock::now() - t0).count();
-  return !splits.empty();
+  return !splits.empty() || mesh_splits > 0;
 }
 
 // Importance of each element (MATH.md 5, "model only what a scene needs"): how much one lux of
@@ -807,7 +855,8 @@ absl::StatusOr<SolveResult> Solver::run() {
                             current.stats.links, widest, total ? double(met) / total : 1.0});
     }
     if (options_.cancel && options_.cancel->load()) return absl::CancelledError("solve cancelled");
-    memory_ = {resident_bytes(), current.stats.elements, current.stats.links};
+    memory_ = {resident_bytes(), current.stats.elements, current.stats.links,
+               gathering_.term_count() / std::max<int64_t>(1, current.stats.elements)};
     if (current.all_targets_met || !budget_left() || !refine_round(current)) {
       iterate_bounds(kFinalTolerance);
       current = results();
@@ -815,6 +864,7 @@ absl::StatusOr<SolveResult> Solver::run() {
       break;
     }
   }
+
   if (options_.keep_elements) {
     for (const Element& e : tree_.elements()) {
       if (!e.leaf()) continue;

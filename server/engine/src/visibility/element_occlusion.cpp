@@ -25,7 +25,8 @@ bool well_inside(const Polygon2& convex_ccw, const Vec2& q, double margin) {
 }  // namespace
 
 ElementShadow element_shadow(const ConvexPolygon& r, const ConvexPolygon& s,
-                             const ConvexPolygon& occ, std::vector<Vec3>* penumbra) {
+                             const ConvexPolygon& occ, std::vector<Vec3>* penumbra,
+                             std::vector<Vec3>* umbra) {
   const Vec3 ns = s.normal;
   // Only the occluder's part in front of the source and in front of the receiver can block.
   VertexBuffer<double> a, b;
@@ -79,12 +80,103 @@ ElementShadow element_shadow(const ConvexPolygon& r, const ConvexPolygon& s,
     for (const Vec2& q : pen) penumbra->push_back(f.from_plane(q, o));
   }
   // Umbra: the source well inside every vertex's projection.
+  bool full = true;
   for (const Polygon2& p : per_vertex) {
-    if (p.size() < 3) return ElementShadow::kPartial;
-    for (const Vec2& q : src)
-      if (!well_inside(p, q, tol)) return ElementShadow::kPartial;
+    full &= p.size() >= 3;
+    for (const Vec2& q : src) full = full && well_inside(p, q, tol);
   }
-  return ElementShadow::kFull;
+  if (full) return ElementShadow::kFull;
+  if (umbra) {
+    // Clipped by every projection's edges moved inwards by a rounding margin, so that it only
+    // ever shrinks; a projection with an edge too short for a reliable direction (occluder
+    // vertices on the source's plane) leaves no umbra.
+    const double margin = 1e-9 * extent;
+    Polygon2 u = src;
+    for (const Polygon2& p : per_vertex) {
+      for (size_t i = 0; i < p.size() && u.size() >= 3; ++i) {
+        const Vec2 e = p[(i + 1) % p.size()] - p[i];
+        const double len = std::hypot(e.x, e.y);
+        if (!(len > kShortHullEdge * extent)) u.clear();
+        const Vec2 w{-e.y, e.x};
+        u = clip_half_plane(u, w, dot(w, p[i]) + margin * len);
+      }
+      if (p.size() < 3) u.clear();
+    }
+    umbra->clear();
+    if (u.size() >= 3 && signed_area(u) > 0)
+      for (const Vec2& q : u) umbra->push_back(f.from_plane(q, o));
+  }
+  return ElementShadow::kPartial;
+}
+
+namespace {
+
+// The part [t0, t1] of segment a + t (b - a), t in [0, 1], inside the convex counter-clockwise
+// polygon u; t0 > t1 when it misses.
+std::pair<double, double> inside_interval(const Polygon2& u, const Vec2& a, const Vec2& b) {
+  double t0 = 0, t1 = 1;
+  for (size_t i = 0; i < u.size() && t0 <= t1; ++i) {
+    const Vec2 e = u[(i + 1) % u.size()] - u[i];
+    const Vec2 w{-e.y, e.x};  // inside: dot(w, q - u[i]) >= 0
+    const double fa = dot(w, a - u[i]), fb = dot(w, b - u[i]);
+    if (fa < 0 && fb < 0) return {1, 0};
+    if (fa < 0) t0 = std::max(t0, fa / (fa - fb));
+    if (fb < 0) t1 = std::min(t1, fa / (fa - fb));
+  }
+  return {t0, t1};
+}
+
+}  // namespace
+
+std::optional<ConvexPolygon> maximal_emitter(const ConvexPolygon& s,
+                                             const std::vector<std::vector<Vec3>>& umbras) {
+  const TangentFrame f = TangentFrame::from_normal(s.normal);
+  const Vec3 o = s.vertices[0];
+  Polygon2 src;
+  for (const Vec3& v : s.vertices) src.push_back(f.to_plane(v, o));
+  double scale = 0;
+  for (const Vec2& q : src) scale = std::max({scale, std::fabs(q.x), std::fabs(q.y)});
+  const double margin = 1e-9 * scale;
+  Polygon2 keep = src;
+  for (const auto& umbra3 : umbras) {
+    if (umbra3.size() < 3) continue;
+    Polygon2 u;
+    for (const Vec3& v : umbra3) u.push_back(f.to_plane(v, o));
+    if (signed_area(u) < 0) std::reverse(u.begin(), u.end());
+    // S \ U's extreme points: the source's vertices outside U and where U's boundary crosses
+    // the source's (U's boundary inside S bends away from S \ U and adds none).
+    std::vector<Vec2> outside;
+    for (size_t i = 0; i < src.size(); ++i) {
+      const Vec2 a = src[i], b = src[(i + 1) % src.size()];
+      const auto [t0, t1] = inside_interval(u, a, b);
+      if (t0 > t1) {
+        outside.push_back(a);
+        continue;
+      }
+      if (t0 > 0) {
+        outside.push_back(a);
+        outside.push_back(a + (b - a) * t0);
+      }
+      if (t1 < 1) outside.push_back(a + (b - a) * t1);
+    }
+    const Polygon2 hull = convex_hull(outside);
+    if (hull.size() < 3) return std::nullopt;
+    // Clipped by the hull grown by a rounding margin; edges too short for a reliable direction
+    // are skipped. Both only enlarge what is kept.
+    for (size_t i = 0; i < hull.size() && keep.size() >= 3; ++i) {
+      const Vec2 e = hull[(i + 1) % hull.size()] - hull[i];
+      const double len = std::hypot(e.x, e.y);
+      if (!(len > kShortHullEdge * scale)) continue;
+      const Vec2 w{-e.y, e.x};
+      keep = clip_half_plane(keep, w, dot(w, hull[i]) - margin * len);
+    }
+  }
+  if (keep.size() < 3 || !(signed_area(keep) < signed_area(src) * (1 - 1e-9))) return std::nullopt;
+  std::vector<Vec3> v3;
+  for (const Vec2& q : keep) v3.push_back(f.from_plane(q, o));
+  auto p = make_convex_polygon(v3);
+  if (!p.ok()) return std::nullopt;
+  return *std::move(p);
 }
 
 std::optional<ConvexPolygon> minimal_emitter(const ConvexPolygon& s,

@@ -1,0 +1,31 @@
+// A link of the hierarchy (MATH.md 4): what a receiver element (or calculation point) gathers
+// from one source element, with its form-factor range and the occluders that may block it.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "luxbound/form_factor_bounds.h"
+
+namespace luxbound {
+
+struct Link {
+  int receiver = -1;  // element index, or point index for point links
+  int source = -1;    // element index
+  double f_min = 0, f_max = 0, f_est = 0;
+  std::vector<int> candidates;  // occluder elements that may block it
+  // The unoccluded bounds with their linear part (method kLinear, where F is concave), kept to
+  // bound F on each element below the receiver; null otherwise. Occlusion only lowers F, so
+  // their upper side holds for an occluded link too; their lower side only when unoccluded.
+  std::unique_ptr<const FormFactorBounds> linear;
+  bool linear_lower = false;
+
+  static Link between(int receiver, int source) {
+    Link l;
+    l.receiver = receiver;
+    l.source = source;
+    return l;
+  }
+};
+
+}  // namespace luxbound
