@@ -47,8 +47,9 @@ class CornellReference : public ::testing::Test {
     ASSERT_EQ(reference_.size(), scene_.points.size());
   }
 
-  SolveResult solve_with_budget(const Scene& scene) {
+  SolveResult solve_with_budget(const Scene& scene, Criterion c = Criterion::kExhaustive) {
     Targets t;
+    t.criterion = c;
     t.max_relative_width = 0.02;
     t.budget.max_elements = 4000;
     auto r = solve(scene, t);
@@ -73,13 +74,19 @@ TEST_F(CornellReference, DirectRangesContainTheExactDirectLight) {
   }
 }
 
+// Every criterion whose ranges are guaranteed.
 TEST_F(CornellReference, TotalRangesContainTheReferenceWithInterreflections) {
-  const SolveResult r = solve_with_budget(scene_);
-  ASSERT_EQ(r.points.size(), reference_.size());
-  for (const PointResult& p : r.points) {
-    const Reference& ref = reference_.at(p.id);
-    EXPECT_LE(p.illuminance_lux.lower, ref.total + ref.total_uncertainty) << p.id;
-    EXPECT_GE(p.illuminance_lux.upper, ref.total - ref.total_uncertainty) << p.id;
+  for (Criterion c : {Criterion::kSimple, Criterion::kExhaustive, Criterion::kExhaustiveLinear,
+                      Criterion::kCertified}) {
+    const SolveResult r = solve_with_budget(scene_, c);
+    ASSERT_EQ(r.points.size(), reference_.size());
+    for (const PointResult& p : r.points) {
+      const Reference& ref = reference_.at(p.id);
+      EXPECT_LE(p.illuminance_lux.lower, ref.total + ref.total_uncertainty)
+          << p.id << " criterion " << static_cast<int>(c);
+      EXPECT_GE(p.illuminance_lux.upper, ref.total - ref.total_uncertainty)
+          << p.id << " criterion " << static_cast<int>(c);
+    }
   }
 }
 

@@ -48,7 +48,7 @@ struct Scene {
 };
 
 enum class Criterion {
-  kHanrahan,           // refine while F_estimate B A > eps (no bounds; baseline)
+  kHanrahan,           // refine the links carrying most, F_estimate B A (no bounds; baseline)
   kLischinskiSampled,  // sampled F at vertices and centre (not reliable; baseline)
   kSimple,             // U1/U2 + geometric upper bound
   kExhaustive,         // the paper's algorithm

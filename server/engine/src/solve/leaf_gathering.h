@@ -30,7 +30,11 @@ class LeafGathering {
   // last update count as changed. Nothing is kept when no link has linear bounds.
   void update(const ElementTree& tree, const std::vector<Link>& links,
               const std::vector<std::vector<int>>& links_into, tbb::task_arena& arena);
-  std::span<const GatherTerm> terms(int leaf) const { return terms_[leaf]; }
+  // Empty for an element added since the last update.
+  std::span<const GatherTerm> terms(int leaf) const {
+    if (leaf >= static_cast<int>(terms_.size())) return {};
+    return terms_[leaf];
+  }
   int64_t term_count() const { return term_count_; }
 
  private:
