@@ -85,9 +85,13 @@ TEST(Pictures, TheBrightestRegionIsWhereTheMaximumIs) {
   auto raster = surface_plan_raster(scene.surfaces[1], r.view);
   ASSERT_TRUE(raster.ok());
   const ElementSolution& top = extreme_floor_element(sol, Quantity::kEstimate, true);
+  // 8-bit colours tie neighbouring elements near the top, so the lightest pixels cover a few
+  // elements: the top element's centre is one of them.
   const Vec2 expected = raster->pixel_coords(raster->frame.to_plane(centroid(top.vertices)));
-  EXPECT_NEAR(cx, expected.x, 2) << lightest.size() << " lightest pixels";
-  EXPECT_NEAR(cy, expected.y, 2);
+  double nearest = 1e300;
+  for (auto [x, y] : lightest)
+    nearest = std::min(nearest, std::hypot(x + 0.5 - expected.x, y + 0.5 - expected.y));
+  EXPECT_LE(nearest, 1.5) << lightest.size() << " lightest pixels";
   // ... which is under the luminaire.
   const Vec2 under = raster->pixel_coords(raster->frame.to_plane({kPanelX, kPanelY, 0}));
   EXPECT_NEAR(cx, under.x, 0.1 / raster->pixel_m);

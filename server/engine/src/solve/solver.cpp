@@ -42,6 +42,10 @@ constexpr double kPointShare = 0.05;
 // stopping earlier only leaves the ranges a little wider.
 constexpr double kRoundTolerance = 1e-5;
 constexpr double kFinalTolerance = 1e-9;
+// An element link splits its source rather than its receiver when the source's diameter is
+// more than this many times the receiver's (measured on the demo office against 1, 2, 8, 16
+// and the old rule, larger area: 4 gave the narrowest work-plane ranges in the same time).
+constexpr double kSourceSplitRatio = 4;
 
 struct OutputPoint {
   std::string id;
@@ -620,14 +624,19 @@ std::optional<Solver::Split> Solver::plan_element_split(int index) {
   const Link& parent = links_[index];
   const Element& r = el[parent.receiver];
   const Element& s = el[parent.source];
-  // Split the larger side (MATH.md 4), unless it is already at the minimum size; the source
-  // when its children's tighter radiosity bounds are what this link is missing.
+  // Split the receiver: its form-factor range over the receiver is mostly F's spread across it,
+  // which halves with the receiver's size, while splitting the source leaves the sum of the
+  // children's ranges about the same. Split the source instead when it is much larger than
+  // the receiver (its size is then what loosens the bounds), when its children's tighter
+  // radiosity bounds are what this link is missing, or when the receiver is at the minimum
+  // size. (MATH.md 4 leaves the rule open; "the larger side" wasted links on sources.)
   const double min_size = options_.min_element_size_m;
   const bool r_ok = r.poly.diameter >= min_size, s_ok = s.poly.diameter >= min_size;
   if (!r_ok && !s_ok) return std::nullopt;
   const RefinableUncertainty u = refinable(parent);
   const bool split_receiver =
-      r_ok && (!s_ok || (u.source <= u.form_factor && r.poly.area >= s.poly.area));
+      r_ok && (!s_ok || (u.source <= u.form_factor &&
+                         kSourceSplitRatio * r.poly.diameter >= s.poly.diameter));
   const int side = split_receiver ? parent.receiver : parent.source;
   if (el[side].leaf() && !tree_.subdivide(side)) return std::nullopt;
   return Split{index, false, split_receiver, side};
