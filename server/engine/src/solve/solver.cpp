@@ -154,7 +154,7 @@ class Solver {
   std::vector<std::vector<int>> links_into_;      // per element, indices into links_
   std::vector<std::vector<int>> links_of_point_;  // per point, indices into point_links_
   std::vector<int> occluders_;                    // root elements that block light
-  LeafGathering gathering_;                       // per leaf, the links it gathers over
+  LeafGathering gathering_;  // per leaf, what it gathers through links with linear bounds
   SolveStats stats_;
   // Counted from parallel link computations; copied into the stats with the results.
   mutable std::atomic<int64_t> form_factor_evaluations_{0}, shaft_tests_{0};
@@ -312,8 +312,7 @@ void Solver::compute_link(Link& l, const std::vector<int>& parent_candidates, bo
         if (bi.ok()) l.f_min = std::min(bi->min, l.f_max);
       }
     }
-    l.f_est = std::clamp(l.f_est, l.f_min, l.f_max);
-    l.f_est = (l.f_min + l.f_est) / 2;
+    l.f_est = (l.f_min + std::clamp(l.f_est, l.f_min, l.f_max)) / 2;
   }
 }
 
@@ -873,7 +872,6 @@ absl::StatusOr<SolveResult> Solver::run() {
       break;
     }
   }
-
   if (options_.keep_elements) {
     for (const Element& e : tree_.elements()) {
       if (!e.leaf()) continue;
