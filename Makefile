@@ -37,12 +37,14 @@ demo: deps build
 	sh deploy/demo.sh $(BUILD_DIR)
 
 # Benchmarks run from their own Release (-O3) tree: the default tree is RelWithDebInfo.
+# The speed-against-error sweep takes about 15 minutes (up to 30 s per solve).
 bench: deps
 	cmake -S . -B $(BENCH_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BENCH_DIR) -j $(JOBS) --target luxbound-bench-formfactor luxbound-bench-bounds luxbound-bench-speed-vs-error
 	$(BENCH_DIR)/bin/luxbound-bench-formfactor
 	$(BENCH_DIR)/bin/luxbound-bench-bounds
-	$(BENCH_DIR)/bin/luxbound-bench-speed-vs-error --out bench/results
+	$(BENCH_DIR)/bin/luxbound-bench-speed-vs-error --out bench/results --max-seconds 30 \
+	  --budgets 1000,4000,16000,64000,256000
 
 clean:
 	rm -rf $(BUILD_DIR) $(BENCH_DIR)

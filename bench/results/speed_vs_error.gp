@@ -10,7 +10,7 @@ set offsets graph 0.03, graph 0.03, 0, 0
 set xlabel 'wall time (s)'
 set ylabel 'relative width / relative error'
 set key off
-set multiplot layout 2,3 title "luxbound solve: largest relative range width (solid) and true max relative error of the estimate (dashed) against wall time\nelement budgets 1000, 4000, 16000, 64000; at most 10 s per run (checked between rounds); target relative width 0.02" font ',13'
+set multiplot layout 2,3 title "luxbound solve: largest relative range width (solid) and true max relative error of the estimate (dashed) against wall time\nelement budgets 1000, 4000, 16000, 64000, 256000; at most 30 s per run (checked between rounds); target relative width 0.02" font ',13'
 set title "Cornell box, direct only (reflectances 0)"
 set autoscale y
 plot 'speed_vs_error.dat' index 0 using 2:7 with linespoints lw 2 pt 7 ps 0.8 lc rgb '#1f77b4' dt 1 notitle, \
