@@ -228,16 +228,24 @@ double shadowed(const Vec3& p, const ConvexPolygon& emitter, const std::vector<V
   return m * (full - hidden);
 }
 
-TEST(Solver, OccluderRangesContainTheExactShadowedValues) {
-  const double m = 1000;
+// A 1 m panel at z = 2 emitting m, a blocker at z = 1 and a black floor of half-width h.
+const std::vector<Vec3> kBlocker{{-0.3, -0.4, 1}, {0.4, -0.4, 1}, {0.4, 0.3, 1}, {-0.3, 0.3, 1}};
+Scene panel_blocker_floor(double m, double h) {
   Scene scene;
   scene.surfaces.push_back(
       surface("panel", {{{-0.5, -0.5, 2}, {-0.5, 0.5, 2}, {0.5, 0.5, 2}, {0.5, -0.5, 2}}}, 0, m));
-  const std::vector<Vec3> occ{{-0.3, -0.4, 1}, {0.4, -0.4, 1}, {0.4, 0.3, 1}, {-0.3, 0.3, 1}};
+  const std::vector<Vec3>& b = kBlocker;
   // A two-sided blocker: both faces, so it also blocks as a "surface" facing either way.
-  scene.surfaces.push_back(surface("blocker", {occ, {occ[3], occ[2], occ[1], occ[0]}}, 0, 0));
+  scene.surfaces.push_back(surface("blocker", {b, {b[3], b[2], b[1], b[0]}}, 0, 0));
   scene.surfaces.push_back(
-      surface("floor", {{{-3, -3, 0}, {3, -3, 0}, {3, 3, 0}, {-3, 3, 0}}}, 0, 0));
+      surface("floor", {{{-h, -h, 0}, {h, -h, 0}, {h, h, 0}, {-h, h, 0}}}, 0, 0));
+  return scene;
+}
+
+TEST(Solver, OccluderRangesContainTheExactShadowedValues) {
+  const double m = 1000;
+  Scene scene = panel_blocker_floor(m, 3);
+  const std::vector<Vec3>& occ = kBlocker;
   std::vector<Vec3> xs;
   for (double x : {-1.2, -0.6, -0.2, 0.0, 0.3, 0.7, 1.3}) {
     for (double y : {-0.9, 0.0, 0.5}) {
@@ -267,13 +275,8 @@ TEST(Solver, OccluderRangesContainTheExactShadowedValues) {
 // linear bounds, from the links' linear bounds evaluated on each element below them.
 TEST(Solver, ShadowedElementRangesContainTheExactValues) {
   const double m = 1000;
-  Scene scene;
-  scene.surfaces.push_back(
-      surface("panel", {{{-0.5, -0.5, 2}, {-0.5, 0.5, 2}, {0.5, 0.5, 2}, {0.5, -0.5, 2}}}, 0, m));
-  const std::vector<Vec3> occ{{-0.3, -0.4, 1}, {0.4, -0.4, 1}, {0.4, 0.3, 1}, {-0.3, 0.3, 1}};
-  scene.surfaces.push_back(surface("blocker", {occ, {occ[3], occ[2], occ[1], occ[0]}}, 0, 0));
-  scene.surfaces.push_back(
-      surface("floor", {{{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}}}, 0, 0));
+  const Scene scene = panel_blocker_floor(m, 2);
+  const std::vector<Vec3>& occ = kBlocker;
   const ConvexPolygon panel = scene.surfaces[0].polygons[0];
   for (Criterion c : {Criterion::kExhaustive, Criterion::kExhaustiveLinear}) {
     Targets t;

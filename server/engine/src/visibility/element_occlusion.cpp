@@ -111,6 +111,33 @@ ElementShadow element_shadow(const ConvexPolygon& r, const ConvexPolygon& s,
 
 namespace {
 
+// The source in its own plane's coordinates, and back.
+struct SourcePlane {
+  TangentFrame frame;
+  Vec3 origin;
+  Polygon2 poly;
+  double scale = 0;  // largest coordinate: rounding margins are relative to it
+
+  explicit SourcePlane(const ConvexPolygon& s)
+      : frame(TangentFrame::from_normal(s.normal)), origin(s.vertices[0]) {
+    for (const Vec3& v : s.vertices) poly.push_back(frame.to_plane(v, origin));
+    for (const Vec2& q : poly) scale = std::max({scale, std::fabs(q.x), std::fabs(q.y)});
+  }
+  Polygon2 to_plane(const std::vector<Vec3>& points) const {
+    Polygon2 out;
+    for (const Vec3& v : points) out.push_back(frame.to_plane(v, origin));
+    if (signed_area(out) < 0) std::reverse(out.begin(), out.end());
+    return out;
+  }
+  std::optional<ConvexPolygon> to_polygon(const Polygon2& q) const {
+    std::vector<Vec3> v3;
+    for (const Vec2& p : q) v3.push_back(frame.from_plane(p, origin));
+    auto p = make_convex_polygon(v3);
+    if (!p.ok()) return std::nullopt;
+    return *std::move(p);
+  }
+};
+
 // The part [t0, t1] of segment a + t (b - a), t in [0, 1], inside the convex counter-clockwise
 // polygon u; t0 > t1 when it misses.
 std::pair<double, double> inside_interval(const Polygon2& u, const Vec2& a, const Vec2& b) {
@@ -130,19 +157,13 @@ std::pair<double, double> inside_interval(const Polygon2& u, const Vec2& a, cons
 
 std::optional<ConvexPolygon> maximal_emitter(const ConvexPolygon& s,
                                              const std::vector<std::vector<Vec3>>& umbras) {
-  const TangentFrame f = TangentFrame::from_normal(s.normal);
-  const Vec3 o = s.vertices[0];
-  Polygon2 src;
-  for (const Vec3& v : s.vertices) src.push_back(f.to_plane(v, o));
-  double scale = 0;
-  for (const Vec2& q : src) scale = std::max({scale, std::fabs(q.x), std::fabs(q.y)});
-  const double margin = 1e-9 * scale;
+  const SourcePlane plane(s);
+  const Polygon2& src = plane.poly;
+  const double scale = plane.scale, margin = 1e-9 * scale;
   Polygon2 keep = src;
   for (const auto& umbra3 : umbras) {
     if (umbra3.size() < 3) continue;
-    Polygon2 u;
-    for (const Vec3& v : umbra3) u.push_back(f.to_plane(v, o));
-    if (signed_area(u) < 0) std::reverse(u.begin(), u.end());
+    const Polygon2 u = plane.to_plane(umbra3);
     // S \ U's extreme points: the source's vertices outside U and where U's boundary crosses
     // the source's (U's boundary inside S bends away from S \ U and adds none).
     std::vector<Vec2> outside;
@@ -172,26 +193,16 @@ std::optional<ConvexPolygon> maximal_emitter(const ConvexPolygon& s,
     }
   }
   if (keep.size() < 3 || !(signed_area(keep) < signed_area(src) * (1 - 1e-9))) return std::nullopt;
-  std::vector<Vec3> v3;
-  for (const Vec2& q : keep) v3.push_back(f.from_plane(q, o));
-  auto p = make_convex_polygon(v3);
-  if (!p.ok()) return std::nullopt;
-  return *std::move(p);
+  return plane.to_polygon(keep);
 }
 
 std::optional<ConvexPolygon> minimal_emitter(const ConvexPolygon& s,
                                              const std::vector<std::vector<Vec3>>& penumbras) {
-  const TangentFrame f = TangentFrame::from_normal(s.normal);
-  const Vec3 o = s.vertices[0];
-  Polygon2 keep;
-  for (const Vec3& v : s.vertices) keep.push_back(f.to_plane(v, o));
-  double scale = 0;
-  for (const Vec2& q : keep) scale = std::max({scale, std::fabs(q.x), std::fabs(q.y)});
-  const double margin = 1e-9 * scale;  // stay clear of each penumbra by more than rounding
+  const SourcePlane plane(s);
+  Polygon2 keep = plane.poly;
+  const double margin = 1e-9 * plane.scale;  // stay clear of each penumbra by more than rounding
   for (const auto& pen3 : penumbras) {
-    Polygon2 pen;
-    for (const Vec3& v : pen3) pen.push_back(f.to_plane(v, o));
-    if (signed_area(pen) < 0) std::reverse(pen.begin(), pen.end());
+    const Polygon2 pen = plane.to_plane(pen3);
     Polygon2 best;
     double best_area = 0;
     for (size_t i = 0; i < pen.size(); ++i) {
@@ -210,11 +221,7 @@ std::optional<ConvexPolygon> minimal_emitter(const ConvexPolygon& s,
     if (!(best_area > 0)) return std::nullopt;
     keep = std::move(best);
   }
-  std::vector<Vec3> v3;
-  for (const Vec2& q : keep) v3.push_back(f.from_plane(q, o));
-  auto p = make_convex_polygon(v3);
-  if (!p.ok()) return std::nullopt;
-  return *std::move(p);
+  return plane.to_polygon(keep);
 }
 
 }  // namespace luxbound
