@@ -37,7 +37,7 @@ demo: deps build
 	sh deploy/demo.sh $(BUILD_DIR)
 
 # Benchmarks run from their own Release (-O3) tree: the default tree is RelWithDebInfo.
-# The speed-against-error sweep takes about 15 minutes (up to 30 s per solve).
+# The speed-against-error sweep takes about 10 minutes (up to 30 s per solve).
 bench: deps
 	cmake -S . -B $(BENCH_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BENCH_DIR) -j $(JOBS) --target luxbound-bench-formfactor luxbound-bench-bounds luxbound-bench-speed-vs-error
