@@ -156,6 +156,18 @@ std::vector<std::vector<Vec3>> children_of(const std::vector<Vec3>& v) {
   return {{v[0], m01, c, m30}, {m01, v[1], m12, c}, {c, m12, v[2], m23}, {m30, c, m23, v[3]}};
 }
 
+// The affine function over the region's plane with the given values at its vertices 0, 1, 2
+// (a quad's vertex 3 agrees with them), at p.
+double affine_at(const std::vector<Vec3>& region, const std::array<double, 4>& value,
+                 const Vec3& p) {
+  const Vec3 e1 = region[1] - region[0], e2 = region[2] - region[0], d = p - region[0];
+  const double g11 = dot(e1, e1), g12 = dot(e1, e2), g22 = dot(e2, e2);
+  const double det = g11 * g22 - g12 * g12;
+  const double a = (g22 * dot(d, e1) - g12 * dot(d, e2)) / det;
+  const double b = (g11 * dot(d, e2) - g12 * dot(d, e1)) / det;
+  return value[0] + a * (value[1] - value[0]) + b * (value[2] - value[0]);
+}
+
 // Linear bounds evaluated over the elements below the receiver (what the solver gathers
 // with): children, grandchildren and one great-grandchild of each, against F sampled on each.
 TEST(BoundValiditySweep, LinearBoundsHoldOnEveryElementBelowTheReceiver) {
@@ -181,19 +193,25 @@ TEST(BoundValiditySweep, LinearBoundsHoldOnEveryElementBelowTheReceiver) {
       }
     }
     for (const auto& region : below) {
-      const FormFactorBounds::Interval in = b->over_region(*receiver, region);
-      ASSERT_TRUE(b->min <= in.lower && in.lower <= in.upper && in.upper <= b->max) << describe(c);
+      const FormFactorBounds::RegionBounds in = b->over_region(ReceiverRegion(*receiver, region));
+      // The range the affine bounds give over the region (their extremes are at vertices).
+      double lowest = 1, highest = 0;
+      for (size_t k = 0; k < region.size(); ++k) {
+        lowest = std::min(lowest, in.lower[k]);
+        highest = std::max(highest, in.upper[k]);
+      }
       ++regions;
-      tighter += in.upper - in.lower < 0.5 * (b->max - b->min);
-      if (b->max > b->min) width_ratio_sum += (in.upper - in.lower) / (b->max - b->min);
+      tighter += highest - lowest < 0.5 * (b->max - b->min);
+      if (b->max > b->min) width_ratio_sum += (highest - lowest) / (b->max - b->min);
       bool bad = false;
       for (const Vec3& p : dense_samples(region)) {
         const PointFormFactor f =
             point_form_factor(p, receiver->normal, *emitter, Derivatives::kNone);
         if (f.singular) continue;
-        if (f.F + f.abs_error < in.lower || f.F - f.abs_error > in.upper) {
+        const double lower = affine_at(region, in.lower, p), upper = affine_at(region, in.upper, p);
+        if (f.F + f.abs_error < lower || f.F - f.abs_error > upper) {
           if (!bad) {
-            ADD_FAILURE() << "F=" << f.F << " not in [" << in.lower << ", " << in.upper
+            ADD_FAILURE() << "F=" << f.F << " not in [" << lower << ", " << upper
                           << "] over a region below " << describe(c);
           }
           bad = true;
@@ -207,7 +225,7 @@ TEST(BoundValiditySweep, LinearBoundsHoldOnEveryElementBelowTheReceiver) {
       "%d violated, %.1f%% at most half as wide as [min, max], mean width ratio %.3f\n",
       with_linear, regions, violated, 100.0 * tighter / std::max(1, regions),
       width_ratio_sum / std::max(1, regions));
-  EXPECT_GT(with_linear, pairs / 50) << "too few concave pairs to test anything";
+  EXPECT_GT(with_linear, pairs / 50) << "too few pairs with linear bounds to test anything";
   EXPECT_EQ(violated, 0);
   // The point of evaluating per element: deep elements get much narrower ranges.
   EXPECT_GT(tighter, regions / 2);

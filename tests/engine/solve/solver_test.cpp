@@ -301,7 +301,9 @@ TEST(Solver, ShadowedElementRangesContainTheExactValues) {
         ASSERT_LE(e.irradiance_lux.lower, exact + 1e-9)
             << "criterion " << int(c) << " at " << p.x << "," << p.y;
         ASSERT_GE(e.irradiance_lux.upper, exact - 1e-9)
-            << "criterion " << int(c) << " at " << p.x << "," << p.y;
+            << "criterion " << int(c) << " at " << p.x << "," << p.y << " element from "
+            << e.vertices[0].x << "," << e.vertices[0].y << " to " << e.vertices[2].x << ","
+            << e.vertices[2].y << ", lower " << e.irradiance_lux.lower;
       }
     }
     EXPECT_GT(floor_elements, 100) << "the floor should be refined";

@@ -6,6 +6,7 @@
 #include <optional>
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include "absl/status/statusor.h"
 #include "luxbound/polygon.h"
@@ -36,6 +37,28 @@ enum class BoundPath {
 };
 std::string_view to_string(BoundPath p);
 
+// Where a region (3 or 4 vertices, inside a triangle or quad receiver) meets the receiver's
+// secant fan (see FormFactorBounds): the geometry that linear bounds need on the region,
+// computed once and shared by every link into that receiver.
+class ReceiverRegion {
+ public:
+  ReceiverRegion(const ConvexPolygon& receiver, std::span<const Vec3> region);
+  bool inside() const { return inside_; }  // false: not inside the receiver, or degenerate
+
+ private:
+  friend struct FormFactorBounds;
+  // A point of the region as a combination of fan points (weights over secant_F).
+  struct Sample {
+    std::array<int, 3> fan{};
+    std::array<double, 3> weight{};
+    std::array<double, 4> fit{};  // the least-squares plane's value there, per region vertex
+  };
+  std::vector<Sample> samples_;  // [0, vertices_) the region's vertices, then the cut points
+  int vertices_ = 0;
+  double scale_ = 0;  // the receiver's diameter times the fit's largest weight, for rounding
+  bool inside_ = false;
+};
+
 struct FormFactorBounds {
   double min = 0, max = 1;  // F(p) in [min, max] for every p of the receiver (but see contact)
   BoundPath path = BoundPath::kSingularFallback;
@@ -56,15 +79,17 @@ struct FormFactorBounds {
   double lower_at(const ConvexPolygon& receiver, const Vec3& p) const;
   double upper_at(const ConvexPolygon& receiver, const Vec3& p) const;
 
-  // Bounds valid at every point of `region`, a convex polygon inside the receiver (an element
-  // below it in the hierarchy): with linear bounds, the secant's least value at the region's
-  // vertices (F is concave there, so its minimum over the region is at a vertex) and the
-  // secant's greatest value over the region plus linear_error, both within [min, max];
-  // [min, max] otherwise, or for a region not inside the receiver.
-  struct Interval {
-    double lower = 0, upper = 0;
+  // Affine bounds lower(p) <= F(p) <= upper(p) at every point p of a convex region inside the
+  // receiver (an element below it in the hierarchy), given by their values at the region's
+  // vertices. With linear bounds, A is a least-squares fit of S at the region's vertices and
+  // lower = A + min(S - A), upper = A + max(S - A) + linear_error, the extremes of the
+  // piecewise-linear S - A over the region taken exactly. Summed over links, affine bounds keep
+  // what constant ones lose: one link's F rising across an element while another's falls.
+  // Constant [min, max] without linear bounds, or for a region not inside the receiver.
+  struct RegionBounds {
+    std::array<double, 4> lower{}, upper{};  // at the region's vertices; 3 used for a triangle
   };
-  Interval over_region(const ConvexPolygon& receiver, std::span<const Vec3> region) const;
+  RegionBounds over_region(const ReceiverRegion& region) const;
 
  private:
   // S(p), or nullopt for a point outside the receiver (both before the outward rounding).

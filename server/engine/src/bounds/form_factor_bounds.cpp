@@ -426,14 +426,17 @@ struct PlaneFan {
   Vec2 to_plane(const Vec3& p) const { return frame.to_plane(p, origin); }
 };
 
-// S at q, interpolated in the fan triangle that contains q best: a point near a fan edge is
-// interpolated in its own triangle, never extrapolated from a neighbour's (the secant has a
-// kink there). nullopt for a point outside the receiver.
-std::optional<double> secant_value(const PlaneFan& f, const std::array<double, 9>& secant_F,
-                                   const Vec2& q) {
-  const SecantFan& fan = f.fan;
+// Where q lies in the fan, as weights over the three fan points of the triangle that contains
+// it best: a point near a fan edge is interpolated in its own triangle, never extrapolated
+// from a neighbour's (the secant has a kink there). nullopt for a point outside the receiver.
+struct FanWeights {
+  std::array<int, 3> fan{};
+  std::array<double, 3> weight{};
+};
+std::optional<FanWeights> locate(const SecantFan& fan, const Vec2& q) {
   const Vec2 a = fan.pts[fan.ring];
-  double best_inside = -std::numeric_limits<double>::infinity(), best_value = 0;
+  double best_inside = -std::numeric_limits<double>::infinity();
+  FanWeights best;
   for (int k = 0; k < fan.ring; ++k) {
     const int k1 = (k + 1) % fan.ring;
     const Vec2 b = fan.pts[k], c = fan.pts[k1];
@@ -443,12 +446,25 @@ std::optional<double> secant_value(const PlaneFan& f, const std::array<double, 9
     const double inside = std::min({la, lb, lc});
     if (inside > best_inside) {
       best_inside = inside;
-      best_value = la * secant_F[fan.ring] + lb * secant_F[k] + lc * secant_F[k1];
+      best = {{fan.ring, k, k1}, {la, lb, lc}};
     }
   }
   constexpr double kInside = -1e-9;  // barycentric tolerance for points on the boundary
   if (best_inside < kInside) return std::nullopt;
-  return best_value;
+  return best;
+}
+
+double interpolate(const FanWeights& at, const std::array<double, 9>& secant_F) {
+  return at.weight[0] * secant_F[at.fan[0]] + at.weight[1] * secant_F[at.fan[1]] +
+         at.weight[2] * secant_F[at.fan[2]];
+}
+
+// S at q; nullopt for a point outside the receiver.
+std::optional<double> secant_value(const PlaneFan& f, const std::array<double, 9>& secant_F,
+                                   const Vec2& q) {
+  const std::optional<FanWeights> at = locate(f.fan, q);
+  if (!at) return std::nullopt;
+  return interpolate(*at, secant_F);
 }
 
 // Where segment [p0, p1] meets segment [q0, q1] (ends included), if it does at one point.
@@ -479,43 +495,103 @@ std::optional<double> FormFactorBounds::secant_at(const ConvexPolygon& receiver,
   return secant_value(f, secant_F, f.to_plane(p));
 }
 
-FormFactorBounds::Interval FormFactorBounds::over_region(const ConvexPolygon& receiver,
-                                                         std::span<const Vec3> region) const {
-  const Interval constant{min, max};
-  if (!linear_error || region.size() < 3 || region.size() > 4) return constant;
+ReceiverRegion::ReceiverRegion(const ConvexPolygon& receiver, std::span<const Vec3> region) {
+  if (region.size() < 3 || region.size() > 4) return;
   const PlaneFan f(receiver);
-  std::array<Vec2, 4> q{};
-  double lo = std::numeric_limits<double>::infinity(), hi = 0;
-  for (size_t j = 0; j < region.size(); ++j) {
-    q[j] = f.to_plane(region[j]);
-    const std::optional<double> s = secant_value(f, secant_F, q[j]);
-    if (!s) return constant;
-    lo = std::min(lo, *s);
-    hi = std::max(hi, *s);
-  }
-  // S is linear on each fan triangle, so its maximum over the region is at a vertex of the
-  // region cut by the fan: a region vertex (above), a fan point inside the region, or where a
-  // region edge crosses a spoke.
-  const std::span<const Vec2> poly(q.data(), region.size());
   const SecantFan& fan = f.fan;
+  vertices_ = static_cast<int>(region.size());
+  std::array<Vec2, 4> q{};
+  Vec2 mean_q;
+  for (int j = 0; j < vertices_; ++j) {
+    q[j] = f.to_plane(region[j]);
+    mean_q = mean_q + q[j] * (1.0 / vertices_);
+  }
+  // Least-squares plane through values s_j at the vertices: A(p) = sum_j s_j (1/n + c_j.(p -
+  // mean_q)), c_j = M^-1 (q_j - mean_q), M the vertices' second moment (exact for a triangle).
+  double sxx = 0, sxy = 0, syy = 0;
+  for (int j = 0; j < vertices_; ++j) {
+    const Vec2 d = q[j] - mean_q;
+    sxx += d.x * d.x;
+    sxy += d.x * d.y;
+    syy += d.y * d.y;
+  }
+  const double det = sxx * syy - sxy * sxy;
+  if (!(det > 1e-24 * f.scale * f.scale * f.scale * f.scale)) return;
+  std::array<Vec2, 4> c{};
+  for (int j = 0; j < vertices_; ++j) {
+    const Vec2 d = q[j] - mean_q;
+    c[j] = {(syy * d.x - sxy * d.y) / det, (sxx * d.y - sxy * d.x) / det};
+  }
+  double largest_weight = 1;
+  auto add = [&](const Vec2& p, const FanWeights& at) {
+    Sample smp{at.fan, at.weight, {}};
+    double weight = 0;
+    for (int j = 0; j < vertices_; ++j) {
+      smp.fit[j] = 1.0 / vertices_ + dot(c[j], p - mean_q);
+      weight += std::fabs(smp.fit[j]);
+    }
+    largest_weight = std::max(largest_weight, weight);
+    samples_.push_back(smp);
+  };
+  // S is linear on each fan triangle, so the extremes of S - A over the region are at
+  // vertices of the region cut by the fan: its own vertices, fan points inside it, and where
+  // its edges cross spokes.
+  for (int j = 0; j < vertices_; ++j) {
+    const auto at = locate(fan, q[j]);
+    if (!at) return;
+    add(q[j], *at);
+  }
+  const std::span<const Vec2> poly(q.data(), vertices_);
   const double tolerance = 1e-12 * f.scale * f.scale;
   for (int k = 0; k <= fan.ring; ++k) {
-    if (inside_convex(poly, fan.pts[k], tolerance)) hi = std::max(hi, secant_F[k]);
+    if (inside_convex(poly, fan.pts[k], tolerance)) add(fan.pts[k], {{k, k, k}, {1, 0, 0}});
   }
-  for (size_t j = 0; j < poly.size(); ++j) {
+  for (int j = 0; j < vertices_; ++j) {
     const Vec2& a = poly[j];
-    const Vec2& b = poly[(j + 1) % poly.size()];
+    const Vec2& b = poly[(j + 1) % vertices_];
     for (int k = 0; k < fan.ring; ++k) {
       const std::optional<Vec2> x = crossing(a, b, fan.pts[fan.ring], fan.pts[k]);
       if (!x) continue;
-      const std::optional<double> s = secant_value(f, secant_F, *x);
-      if (!s) return constant;
-      hi = std::max(hi, *s);
+      const auto at = locate(fan, *x);
+      if (!at) return;
+      add(*x, *at);
     }
   }
-  Interval out;
-  out.lower = std::clamp(lo * (1 - kRelativeMargin), min, max);
-  out.upper = std::clamp((hi + *linear_error) * (1 + kRelativeMargin), out.lower, max);
+  scale_ = largest_weight;
+  inside_ = true;
+}
+
+FormFactorBounds::RegionBounds FormFactorBounds::over_region(const ReceiverRegion& r) const {
+  RegionBounds out;
+  out.lower.fill(min);
+  out.upper.fill(max);
+  if (!linear_error || !r.inside()) return out;
+  const int n = r.vertices_;
+  auto secant = [&](const ReceiverRegion::Sample& smp) {
+    return interpolate({smp.fan, smp.weight}, secant_F);
+  };
+  std::array<double, 4> s_at{};
+  double s_max = 0;
+  for (int j = 0; j < n; ++j) s_at[j] = secant(r.samples_[j]);
+  auto fit = [&](const ReceiverRegion::Sample& smp) {
+    double a = 0;
+    for (int j = 0; j < n; ++j) a += smp.fit[j] * s_at[j];
+    return a;
+  };
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const ReceiverRegion::Sample& smp : r.samples_) {
+    const double s = secant(smp), d = s - fit(smp);
+    lo = std::min(lo, d);
+    hi = std::max(hi, d);
+    s_max = std::max(s_max, std::fabs(s));
+  }
+  // Rounding: every value here is a few ulps of s_max times the fit's weights.
+  const double margin = 1e-12 * s_max * (1 + r.scale_) + 1e-300;
+  for (int k = 0; k < n; ++k) {
+    const double a = fit(r.samples_[k]);
+    out.lower[k] = a + lo - margin;
+    out.upper[k] = a + hi + *linear_error + margin;
+  }
   return out;
 }
 

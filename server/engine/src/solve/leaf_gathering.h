@@ -1,10 +1,14 @@
-// What each leaf element gathers through links with linear bounds (MATH.md 2f): one term per
-// such link into the leaf or into an ancestor, with the link's linear bound evaluated on the
-// leaf itself, much narrower than the link's own range on a leaf deep below its receiver.
-// Kept per leaf and rebuilt only where the links above a leaf changed. Links without linear
-// bounds have one range for their whole receiver, and the bound sweeps read it there.
+// What each leaf element gathers through links with linear bounds (MATH.md 2f, and the
+// Hessian band of the README): one term per such link into the leaf or into an ancestor, with
+// the link's bounds evaluated on the leaf itself as affine functions, given by their values at
+// the leaf's vertices. Much narrower than the link's own range on a leaf deep below its
+// receiver, and summed vertex by vertex they keep what constant ranges lose: one link's F
+// rising across the leaf where another's falls. Kept per leaf and rebuilt only where the links
+// above a leaf changed. Links without linear bounds have one range for their whole receiver,
+// and the bound sweeps read it there.
 #pragma once
 
+#include <array>
 #include <span>
 #include <vector>
 
@@ -16,10 +20,10 @@ namespace luxbound {
 
 struct GatherTerm {
   int source = -1;
-  // The part of the range that splitting the leaf would remove: the width beyond the link's
-  // linear error (0 without linear bounds).
-  float splittable = 0;
-  double f_min = 0, f_max = 0, f_est = 0;
+  // F(v) in [lower[k], upper[k]] at the leaf's vertex k, each side affine over the leaf (so
+  // its extremes are at vertices). Rounded outward to float; a triangle leaves slot 3 unused.
+  std::array<float, 4> lower{}, upper{};
+  float f_est = 0;
 };
 
 class LeafGathering {
@@ -39,6 +43,7 @@ class LeafGathering {
 
  private:
   std::vector<std::vector<GatherTerm>> terms_;  // per element; empty except for leaves
+  std::vector<std::vector<int>> groups_;        // per leaf, how many terms come from each ancestor
   std::vector<char> changed_;                   // per element, since the last update
   int64_t term_count_ = 0;
 };

@@ -402,36 +402,60 @@ void Solver::iterate_bounds(double tolerance) {
     parallel(leaves.size(), [&](size_t k) {
       const Element& e = el[leaves[k]];
       const Surface& s = scene_.surfaces[e.surface];
-      thread_local std::vector<KnapsackItem> items;
-      items.clear();
-      double h_min = 0, h_est = 0, dual = threshold[k];
-      auto gather = [&](int source, double f_min, double f_max, double f_est) {
-        const Element& src = el[source];
-        h_min += f_min * src.b_min;
-        h_est += f_est * src.b_est;
-        const KnapsackItem item{src.b_max, f_min, f_max};
-        if (it == 0) {
-          items.push_back(item);
-        } else {
-          dual += knapsack_dual_term(item, threshold[k]);
-        }
-      };
+      const size_t nv = e.poly.vertices.size();
       // Links into the leaf and its ancestors, walked rather than listed per leaf (a link high
-      // up serves every leaf below it); those with linear bounds through the leaf's own terms.
-      for (int a = leaves[k]; a >= 0; a = el[a].parent) {
-        for (int li : links_into_[a]) {
-          const Link& l = links_[li];
-          if (!l.linear) gather(l.source, l.f_min, l.f_max, l.f_est);
+      // up serves every leaf below it), with one range for the whole receiver; those with
+      // linear bounds through the leaf's own terms, affine over the leaf.
+      auto visit = [&](const auto& constant, const auto& affine) {
+        for (int a = leaves[k]; a >= 0; a = el[a].parent) {
+          for (int li : links_into_[a]) {
+            const Link& l = links_[li];
+            if (!l.linear) constant(el[l.source], l.f_min, l.f_max, l.f_est);
+          }
         }
-      }
-      for (const GatherTerm& t : gathering_.terms(leaves[k]))
-        gather(t.source, t.f_min, t.f_max, t.f_est);
-      double h_max = dual;
+        for (const GatherTerm& t : gathering_.terms(leaves[k])) affine(el[t.source], t);
+      };
+      // The upper sum is the knapsack's Lagrangian dual at a threshold found exactly at the
+      // first sweep (on the terms' means over the leaf); the dual holds for any threshold and
+      // is affine in the terms, so its largest value over the leaf is at a vertex.
       if (it == 0) {
-        const KnapsackBound kb = knapsack_upper(items);
-        h_max = kb.value;
-        threshold[k] = kb.threshold;
+        thread_local std::vector<KnapsackItem> items;
+        items.clear();
+        visit(
+            [&](const Element& src, double f_min, double f_max, double) {
+              items.push_back({src.b_max, f_min, f_max});
+            },
+            [&](const Element& src, const GatherTerm& t) {
+              double lo = 0, hi = 0;
+              for (size_t v = 0; v < nv; ++v) {
+                lo += t.lower[v] / static_cast<double>(nv);
+                hi += t.upper[v] / static_cast<double>(nv);
+              }
+              items.push_back({src.b_max, lo, hi});
+            });
+        threshold[k] = knapsack_upper(items).threshold;
       }
+      const double lambda = threshold[k];
+      double h_est = 0, lower = 0, dual = lambda;
+      std::array<double, 4> lower_at{}, dual_at{};
+      visit(
+          [&](const Element& src, double f_min, double f_max, double f_est) {
+            lower += f_min * src.b_min;
+            h_est += f_est * src.b_est;
+            dual += knapsack_dual_term({src.b_max, f_min, f_max}, lambda);
+          },
+          [&](const Element& src, const GatherTerm& t) {
+            h_est += t.f_est * src.b_est;
+            const double excess = src.b_max - lambda;
+            const auto& f = excess > 0 ? t.upper : t.lower;
+            for (size_t v = 0; v < nv; ++v) {
+              lower_at[v] += t.lower[v] * src.b_min;
+              dual_at[v] += f[v] * excess;
+            }
+          });
+      const double h_min =
+          std::max(0.0, lower + *std::min_element(lower_at.begin(), lower_at.begin() + nv));
+      const double h_max = dual + *std::max_element(dual_at.begin(), dual_at.begin() + nv);
       Next& n = next[k];
       n.h_min = h_min;
       n.h_max = std::max(h_min, h_max);
@@ -683,6 +707,7 @@ void Solver::apply_splits(const std::vector<Split>& splits) {
         links_.push_back(std::move(children[i][c]));
       }
       links_into_[links_[slot].receiver].push_back(slot);
+      gathering_.mark_changed(links_[slot].receiver);
     }
   }
 }
@@ -742,10 +767,14 @@ bool Solver::refine_round(const SolveResult& current) {
     const auto& el = tree_.elements();
     for (size_t e = 0; e < el.size(); ++e) {
       if (!el[e].leaf() || !(weight[e] > 0)) continue;
-      double splittable = 0;
+      // What splitting the leaf removes: about half the spread of its upper sum over its
+      // vertices (the terms' affine parts; their bands stay).
+      std::array<double, 4> upper{};
+      const size_t nv = el[e].poly.vertices.size();
       for (const GatherTerm& t : gathering_.terms(static_cast<int>(e)))
-        splittable += t.splittable * el[t.source].b_max;
-      const double score = weight[e] * splittable;
+        for (size_t v = 0; v < nv; ++v) upper[v] += t.upper[v] * el[t.source].b_max;
+      const auto [lo, hi] = std::minmax_element(upper.begin(), upper.begin() + nv);
+      const double score = weight[e] * (*hi - *lo) / 2;
       if (!(score > 0)) continue;
       largest = std::max(largest, score);
       scored.push_back({score, -1 - static_cast<int>(e)});
