@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 namespace luxbound {
@@ -55,6 +56,43 @@ TEST(Knapsack, GreedyIsTheMaximumAndTheDualBoundsIt) {
         << "the dual is tight at the greedy threshold, trial " << trial;
     for (double lambda : {0.0, 10 * u(rng), 100 * u(rng), 1000 * u(rng), 5000.0})
       EXPECT_GE(knapsack_dual_upper(items, lambda), exact - 1e-9 * (1 + exact)) << trial;
+  }
+}
+
+// The greedy fill in brightness order, spelled out: what the selection must reproduce on the
+// hundreds of sources a leaf gathers from.
+double sorted_greedy(std::vector<KnapsackItem> items) {
+  std::sort(items.begin(), items.end(),
+            [](const KnapsackItem& x, const KnapsackItem& y) { return x.b > y.b; });
+  double value = 0, budget = 1;
+  for (const KnapsackItem& it : items) {
+    value += it.f_min * it.b;
+    budget -= it.f_min;
+  }
+  for (const KnapsackItem& it : items) {
+    const double take = std::clamp(budget, 0.0, it.f_max - it.f_min);
+    value += take * it.b;
+    budget -= take;
+  }
+  return value;
+}
+
+TEST(Knapsack, SelectionMatchesTheSortedGreedyOnManySources) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<KnapsackItem> items(1 + trial * 7 % 900);
+    const double slack = trial % 3 == 0 ? 0.2 : 2.5;  // budget binding or not
+    for (KnapsackItem& it : items) {
+      it.b = trial % 5 == 0 ? std::floor(10 * u(rng)) : 1000 * u(rng);  // ties too
+      it.f_min = 0.9 * u(rng) / items.size();
+      it.f_max = it.f_min + slack * u(rng) / items.size();
+    }
+    const double expected = sorted_greedy(items);
+    std::vector<KnapsackItem> work = items;
+    const KnapsackBound b = knapsack_upper(work);
+    EXPECT_NEAR(b.value, expected, 1e-12 * (1 + expected)) << trial;
+    EXPECT_NEAR(knapsack_dual_upper(items, b.threshold), expected, 1e-9 * (1 + expected)) << trial;
   }
 }
 

@@ -18,7 +18,7 @@ struct KnapsackBound {
   double threshold = 0;  // lambda: sources brighter than it are taken at f_max
 };
 
-// The exact maximum, by filling greedily from the brightest source (sorts `items`).
+// The exact maximum, by filling greedily from the brightest source (reorders `items`).
 KnapsackBound knapsack_upper(std::vector<KnapsackItem>& items);
 
 // The Lagrangian dual bound lambda + sum_l max over f_l of f_l (B_l - lambda): an upper bound

@@ -390,6 +390,34 @@ void Solver::iterate_bounds(double tolerance) {
     if (e.b_max <= 0 || e.b_max > emit + s.reflectance * b_ceiling)
       e.b_max = emit + s.reflectance * b_ceiling;
   }
+  // What the sweeps read, over and over, packed tight: each element's links without linear
+  // bounds in one block (links_ is large and scattered), and the previous iterate's radiosity.
+  struct ConstantGather {
+    int source;
+    double f_min, f_max, f_est;
+  };
+  std::vector<size_t> first_gather(el.size() + 1, 0);
+  for (size_t i = 0; i < el.size(); ++i) {
+    size_t count = 0;
+    for (int li : links_into_[i]) count += !links_[li].linear;
+    first_gather[i + 1] = first_gather[i] + count;
+  }
+  std::vector<ConstantGather> gathers(first_gather.back());
+  parallel(el.size(), [&](size_t i) {
+    size_t at = first_gather[i];
+    for (int li : links_into_[i]) {
+      const Link& l = links_[li];
+      if (!l.linear) gathers[at++] = {l.source, l.f_min, l.f_max, l.f_est};
+    }
+  });
+  struct Radiosity {
+    double b_min, b_max, b_est;
+  };
+  std::vector<Radiosity> radiosity(el.size());
+  auto snapshot = [&] {
+    for (size_t i = 0; i < el.size(); ++i) radiosity[i] = {el[i].b_min, el[i].b_max, el[i].b_est};
+  };
+  snapshot();
   // Jacobi sweeps: every leaf gathers from the previous iterate, so the order of the leaves,
   // and with it the number of threads, cannot change the result.
   struct Next {
@@ -408,12 +436,12 @@ void Solver::iterate_bounds(double tolerance) {
       // linear bounds through the leaf's own terms, affine over the leaf.
       auto visit = [&](const auto& constant, const auto& affine) {
         for (int a = leaves[k]; a >= 0; a = el[a].parent) {
-          for (int li : links_into_[a]) {
-            const Link& l = links_[li];
-            if (!l.linear) constant(el[l.source], l.f_min, l.f_max, l.f_est);
+          for (size_t g = first_gather[a]; g < first_gather[a + 1]; ++g) {
+            const ConstantGather& l = gathers[g];
+            constant(radiosity[l.source], l.f_min, l.f_max, l.f_est);
           }
         }
-        for (const GatherTerm& t : gathering_.terms(leaves[k])) affine(el[t.source], t);
+        for (const GatherTerm& t : gathering_.terms(leaves[k])) affine(radiosity[t.source], t);
       };
       // The upper sum is the knapsack's Lagrangian dual at a threshold found exactly at the
       // first sweep (on the terms' means over the leaf); the dual holds for any threshold and
@@ -422,10 +450,10 @@ void Solver::iterate_bounds(double tolerance) {
         thread_local std::vector<KnapsackItem> items;
         items.clear();
         visit(
-            [&](const Element& src, double f_min, double f_max, double) {
+            [&](const Radiosity& src, double f_min, double f_max, double) {
               items.push_back({src.b_max, f_min, f_max});
             },
-            [&](const Element& src, const GatherTerm& t) {
+            [&](const Radiosity& src, const GatherTerm& t) {
               double lo = 0, hi = 0;
               for (size_t v = 0; v < nv; ++v) {
                 lo += t.lower[v] / static_cast<double>(nv);
@@ -439,12 +467,12 @@ void Solver::iterate_bounds(double tolerance) {
       double h_est = 0, lower = 0, dual = lambda;
       std::array<double, 4> lower_at{}, dual_at{};
       visit(
-          [&](const Element& src, double f_min, double f_max, double f_est) {
+          [&](const Radiosity& src, double f_min, double f_max, double f_est) {
             lower += f_min * src.b_min;
             h_est += f_est * src.b_est;
             dual += knapsack_dual_term({src.b_max, f_min, f_max}, lambda);
           },
-          [&](const Element& src, const GatherTerm& t) {
+          [&](const Radiosity& src, const GatherTerm& t) {
             h_est += t.f_est * src.b_est;
             const double excess = src.b_max - lambda;
             const auto& f = excess > 0 ? t.upper : t.lower;
@@ -485,6 +513,7 @@ void Solver::iterate_bounds(double tolerance) {
       e.b_leaf_width = n.b_max - n.b_min;
     }
     pull();
+    snapshot();
     if (change <= tolerance * scale || !time_left()) break;
   }
   stats_.seconds_iterate += std::chrono::duration<double>(Clock::now() - t0).count();
