@@ -347,6 +347,12 @@ TEST(Solver, LinearBoundsNeedFewerLinksAndStayValid) {
   std::printf("exhaustive: %ld elements, %ld links; linear: %ld elements, %ld links\n",
               static_cast<long>(ex.elements), static_cast<long>(ex.links),
               static_cast<long>(lin.elements), static_cast<long>(lin.links));
+  for (Criterion c : {Criterion::kExhaustive, Criterion::kExhaustiveLinear}) {
+    const SurfaceResult& f = results[c].surfaces[0];
+    std::printf("%s: floor E_avg %.1f-%.1f lx, E_max %.1f-%.1f lx\n",
+                c == Criterion::kExhaustive ? "exhaustive" : "linear", f.e_avg_lux.lower,
+                f.e_avg_lux.upper, f.e_max_lux.lower, f.e_max_lux.upper);
+  }
   EXPECT_LT(static_cast<double>(lin.links) / lin.elements,
             0.8 * static_cast<double>(ex.links) / ex.elements);
 }
