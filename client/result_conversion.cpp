@@ -45,6 +45,7 @@ v1::SolveResult to_proto_result(const SolveResult& result) {
     set_range(surface.e_max_lux, s->mutable_e_max_lux());
     set_range(surface.uniformity, s->mutable_uniformity());
     s->set_target_met(surface.target_met);
+    s->set_requested(surface.requested);
   }
   v1::SolveStats* stats = out.mutable_stats();
   stats->set_elements(result.stats.elements);

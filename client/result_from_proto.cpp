@@ -37,6 +37,7 @@ SolveResult from_proto_result(const v1::SolveResult& result) {
     surface.e_max_lux = range_of(s.e_max_lux());
     surface.uniformity = range_of(s.uniformity());
     surface.target_met = s.target_met();
+    surface.requested = s.requested();
   }
   const v1::SolveStats& st = result.stats();
   out.stats.elements = st.elements();

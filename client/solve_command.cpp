@@ -90,7 +90,7 @@ int run_solve_command(const SolveCommandOptions& options, std::ostream& out, std
     return kExitInvalidInput;
   }
   absl::StatusOr<Targets> targets =
-      to_engine_targets(make_targets(options.targets, scene), scene, &violations);
+      to_engine_targets(make_targets(options.targets), scene, &violations);
   if (!targets.ok()) {
     if (violations.empty()) {
       err << "luxbound: " << targets.status().message() << "\n";

@@ -88,12 +88,18 @@ std::string format_position(const Vec3& p) {
   return absl::StrFormat("(%.2f, %.2f, %.2f) m", p.x, p.y, p.z);
 }
 
-// The point or grid cell with the widest range; without points and grids, the widest range
-// of a surface.
-std::optional<Worst> find_worst(const Scene* scene, const SolveResult& result) {
+// The point or grid cell furthest from the target: the largest width / upper, or the largest
+// width when the target is in lux only; without points and grids, the requested surfaces'
+// ranges the same way.
+std::optional<Worst> find_worst(const Scene* scene, const SolveResult& result,
+                                bool by_relative_width) {
   std::optional<Worst> worst;
+  auto badness = [&](const Range& r) {
+    if (!by_relative_width) return r.width();
+    return r.upper > 0 ? r.width() / r.upper : 0.0;
+  };
   auto consider = [&](const Range& range, auto describe) {
-    if (!worst || range.width() > worst->range.width()) {
+    if (!worst || badness(range) > badness(worst->range)) {
       worst = describe();
       worst->range = range;
     }
@@ -130,6 +136,7 @@ std::optional<Worst> find_worst(const Scene* scene, const SolveResult& result) {
   }
   if (worst) return worst;
   for (const SurfaceResult& s : result.surfaces) {
+    if (!s.requested) continue;
     consider(s.e_min_lux, [&] { return Worst{absl::StrCat("surface ", s.id, " E_min"), {}, {}}; });
     consider(s.e_avg_lux, [&] { return Worst{absl::StrCat("surface ", s.id, " E_avg"), {}, {}}; });
     consider(s.e_max_lux, [&] { return Worst{absl::StrCat("surface ", s.id, " E_max"), {}, {}}; });
@@ -176,7 +183,10 @@ void print_solve_summary(const SummaryContext& context, const SolveResult& resul
     TextTable table({"surface", "area m2", "E_min", "E_avg", "E_max", "U0", "target"});
     for (const SurfaceResult& s : result.surfaces) {
       table.add({s.id, absl::StrFormat("%.2f", s.area_m2), lux(s.e_min_lux), lux(s.e_avg_lux),
-                 lux(s.e_max_lux), u0(s.uniformity), s.target_met ? "met" : "missed"});
+                 lux(s.e_max_lux), u0(s.uniformity),
+                 !s.requested   ? "-"
+                 : s.target_met ? "met"
+                                : "missed"});
     }
     table.print(out);
   }
@@ -225,7 +235,9 @@ void print_solve_summary(const SummaryContext& context, const SolveResult& resul
   }
 
   out << "\n";
-  if (const std::optional<Worst> worst = find_worst(scene, result)) {
+  // The engine's default target is relative, as is a --target-relative.
+  const bool by_relative_width = context.max_relative_width || !context.max_width_lux;
+  if (const std::optional<Worst> worst = find_worst(scene, result, by_relative_width)) {
     const Range r = illuminance(worst->range);
     out << "worst point: " << worst->what;
     if (worst->position) out << " at " << format_position(*worst->position);

@@ -78,7 +78,7 @@ int run_submit_command(const SubmitCommandOptions& options, std::ostream& out, s
   if (const int code = read_scene(options.scene, request.mutable_scene(), err); code != kExitOk) {
     return code;
   }
-  *request.mutable_targets() = make_targets(options.targets, request.scene());
+  *request.mutable_targets() = make_targets(options.targets);
   request.set_request_id(options.request_id);
 
   const ServiceConnection connection(options.service.server);

@@ -80,17 +80,15 @@ void add_target_flags(CLI::App& command, TargetOptions& options) {
       ->check(positive_number());
 }
 
-v1::Targets make_targets(const TargetOptions& options, const v1::Scene& scene) {
+v1::Targets make_targets(const TargetOptions& options) {
   v1::Targets targets;
   if (options.target_width_lux) targets.set_max_width_lux(*options.target_width_lux);
   if (options.target_relative) targets.set_max_relative_width(*options.target_relative);
   targets.set_criterion(options.criterion);
   targets.mutable_budget()->set_max_seconds(options.max_seconds);
   if (options.max_elements) targets.mutable_budget()->set_max_elements(*options.max_elements);
-  v1::Outputs* outputs = targets.mutable_outputs();
-  for (const v1::Surface& s : scene.surfaces()) outputs->add_surfaces(s.id());
-  for (const v1::CalculationPoint& p : scene.points()) outputs->add_points(p.id());
-  for (const v1::CalculationGrid& g : scene.grids()) outputs->add_grids(g.id());
+  // Outputs left empty: the engine's default, every point and grid, and every surface when the
+  // scene has neither. Surfaces that reflect or emit are reported anyway, as non-targets.
   return targets;
 }
 

@@ -32,9 +32,10 @@ void add_target_flags(CLI::App& command, TargetOptions& options);
 // A number > 0 (for flags such as --threads).
 const CLI::Validator& positive_number();
 
-// The targets of `options` asking for every surface, grid and point of `scene` (so that a
-// summary can show them all).
-luxbound::v1::Targets make_targets(const TargetOptions& options, const luxbound::v1::Scene& scene);
+// The targets of `options`, for the engine's default outputs (every point and grid; every
+// surface when the scene has neither). The result still reports every surface that reflects
+// or emits, marked not requested.
+luxbound::v1::Targets make_targets(const TargetOptions& options);
 
 // A field of luxbound.v1.Targets as the command line spells it ("max_width_lux" ->
 // "--target-width-lux"); other fields unchanged.

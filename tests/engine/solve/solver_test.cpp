@@ -1,6 +1,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -151,6 +152,47 @@ TEST(Solver, EnergyBalanceInAClosedRoom) {
   const double exact = m * 6.0 / (1 - rho);
   EXPECT_LE(lo, exact);
   EXPECT_GE(hi, exact);
+}
+
+// Only the requested outputs are targets. Surfaces that reflect or emit are reported anyway,
+// with ranges that hold (they take part in the light transport), but marked not requested: a
+// wide range there must not keep the solver from saying that the requested point is met. A
+// black surface that nobody asked for gets no links, so it has no range to report.
+TEST(Solver, ReportsUnrequestedSurfacesWithoutTargetingThem) {
+  const double m = 1000, rho = 0.5;
+  Scene scene;
+  scene.surfaces.push_back(
+      surface("panel", {{{-1, -1, 1}, {-1, 1, 1}, {1, 1, 1}, {1, -1, 1}}}, 0, m));
+  scene.surfaces.push_back(
+      surface("floor", {{{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}}}, rho, 0));
+  scene.surfaces.push_back(
+      surface("black", {{{3, -1, 0}, {4, -1, 0}, {4, 1, 0}, {3, 1, 0}}}, 0, 0));
+  scene.points.push_back({"p", {0, 0, 0.5}, {0, 0, -1}});  // facing the floor
+  Targets t;
+  t.max_relative_width = 0.5;
+  t.outputs.points = {"p"};
+  const SolveResult r = solved(scene, t);
+  ASSERT_EQ(r.points.size(), 1u);
+  EXPECT_TRUE(r.points[0].target_met);
+  EXPECT_TRUE(r.all_targets_met) << "only the point is a target";
+  std::map<std::string, SurfaceResult> by_id;
+  for (const SurfaceResult& s : r.surfaces) by_id[s.id] = s;
+  EXPECT_EQ(by_id.count("black"), 0u);
+  ASSERT_EQ(by_id.count("floor"), 1u);
+  ASSERT_EQ(by_id.count("panel"), 1u);
+  EXPECT_FALSE(by_id["floor"].requested);
+  EXPECT_FALSE(by_id["panel"].requested);
+  // The floor's range holds the exact direct illuminance under the panel's centre (the panel
+  // is black, so nothing comes back to the floor).
+  const double exact =
+      m *
+      point_form_factor({0, 0, 0}, {0, 0, 1}, scene.surfaces[0].polygons[0], Derivatives::kNone).F;
+  EXPECT_LE(by_id["floor"].e_max_lux.lower, exact + 1e-9);
+  EXPECT_GE(by_id["floor"].e_max_lux.upper, exact - 1e-9);
+
+  t.outputs.surfaces = {"floor"};
+  const SolveResult with_floor = solved(scene, t);
+  for (const SurfaceResult& s : with_floor.surfaces) EXPECT_EQ(s.requested, s.id == "floor");
 }
 
 TEST(Solver, ResultsDoNotDependOnTheThreadCount) {
@@ -348,7 +390,11 @@ TEST(Solver, LinearBoundsNeedFewerLinksAndStayValid) {
               static_cast<long>(ex.elements), static_cast<long>(ex.links),
               static_cast<long>(lin.elements), static_cast<long>(lin.links));
   for (Criterion c : {Criterion::kExhaustive, Criterion::kExhaustiveLinear}) {
-    const SurfaceResult& f = results[c].surfaces[0];
+    const auto& all = results[c].surfaces;
+    const auto floor = std::find_if(all.begin(), all.end(),
+                                    [](const SurfaceResult& r) { return r.id == "floor"; });
+    ASSERT_NE(floor, all.end());
+    const SurfaceResult& f = *floor;
     std::printf("%s: floor E_avg %.1f-%.1f lx, E_max %.1f-%.1f lx\n",
                 c == Criterion::kExhaustive ? "exhaustive" : "linear", f.e_avg_lux.lower,
                 f.e_avg_lux.upper, f.e_max_lux.lower, f.e_max_lux.upper);

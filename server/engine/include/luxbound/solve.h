@@ -32,6 +32,10 @@ struct SurfaceResult {
   double area_m2 = 0;
   Range e_min_lux, e_avg_lux, e_max_lux, uniformity;
   bool target_met = false;
+  // Asked for in Targets::outputs (or by default). Other surfaces that reflect or emit are
+  // reported too, with valid ranges, but they are not targets: they neither drive refinement
+  // nor count in SolveResult::all_targets_met.
+  bool requested = false;
 };
 
 struct GridResult {

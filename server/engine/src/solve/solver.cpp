@@ -595,18 +595,25 @@ SolveResult Solver::results() const {
     all_met &= gr.target_met;
     out.grids.push_back(std::move(gr));
   }
-  for (int s : wanted_surfaces_) {
+  // Requested surfaces, and the others that take part in the light transport (their leaves
+  // are iterated, so their ranges hold too): reported, but only requested ones are targets.
+  const size_t surface_count = scene_.surfaces.size();
+  std::vector<std::vector<std::pair<Range, double>>> parts(surface_count);
+  std::vector<double> area(surface_count, 0);
+  for (const Element& e : el) {
+    if (!e.leaf() || !(wanted_surface_[e.surface] || e.is_source)) continue;
+    parts[e.surface].push_back({{e.h_min, e.h_max, e.h_est}, e.poly.area});
+    area[e.surface] += e.poly.area;
+  }
+  for (size_t s = 0; s < surface_count; ++s) {
+    if (!wanted_surface_[s] && parts[s].empty()) continue;
     SurfaceResult sr;
     sr.id = scene_.surfaces[s].id;
-    std::vector<std::pair<Range, double>> parts;
-    for (const Element& e : el) {
-      if (e.surface != s || !e.leaf()) continue;
-      parts.push_back({{e.h_min, e.h_max, e.h_est}, e.poly.area});
-      sr.area_m2 += e.poly.area;
-    }
-    summarize(parts, sr.e_min_lux, sr.e_avg_lux, sr.e_max_lux, sr.uniformity);
+    sr.area_m2 = area[s];
+    sr.requested = wanted_surface_[s];
+    summarize(parts[s], sr.e_min_lux, sr.e_avg_lux, sr.e_max_lux, sr.uniformity);
     sr.target_met = meets(sr.e_min_lux) && meets(sr.e_avg_lux) && meets(sr.e_max_lux);
-    all_met &= sr.target_met;
+    if (sr.requested) all_met &= sr.target_met;
     out.surfaces.push_back(std::move(sr));
   }
   out.all_targets_met = all_met;
@@ -868,7 +875,7 @@ std::vector<double> Solver::importance(const SolveResult& current,
     for (int li : links_of_point_[p]) delta_b[point_links_[li].source] += point_links_[li].f_max;
   }
   for (const SurfaceResult& sr : current.surfaces) {
-    if (sr.target_met || !(sr.area_m2 > 0)) continue;
+    if (!sr.requested || sr.target_met || !(sr.area_m2 > 0)) continue;
     for (size_t e = 0; e < n; ++e) {
       if (el[e].leaf() && scene_.surfaces[el[e].surface].id == sr.id)
         delta_h[e] += el[e].poly.area / sr.area_m2;
@@ -912,6 +919,7 @@ absl::StatusOr<SolveResult> Solver::run() {
       ++total;
     }
     for (const auto& s : current.surfaces) {
+      if (!s.requested) continue;
       widest = std::max(widest, s.e_avg_lux.width());
       met += s.target_met;
       ++total;
