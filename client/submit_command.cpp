@@ -48,8 +48,8 @@ CLI::App* add_submit_subcommand(CLI::App& app, SubmitCommandOptions& options) {
   CLI::App* submit = app.add_subcommand(
       "submit",
       "Queue a solve of a scene on the server and print its job name (jobs/{id}) as the first "
-      "line; with --wait, follow it as `watch` does until it ends. Every surface, grid and "
-      "point of the scene is asked for, as with `solve`.");
+      "line; with --wait, follow it as `watch` does until it ends. The targets apply to every "
+      "point and grid of the scene (to every surface when it has neither), as with `solve`.");
   submit->footer(
       "Exit status: 0 the job was stored (with --wait: it SUCCEEDED), 1 an error (or with "
       "--wait: it FAILED or was CANCELLED), 2 invalid input (the server's field violations are "
