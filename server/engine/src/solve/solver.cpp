@@ -636,11 +636,12 @@ bool Solver::budget_left(int64_t planned_links) const {
   const int64_t links = static_cast<int64_t>(links_.size() + point_links_.size()) + planned_links;
   // Memory: the growth since the last measurement, estimated from the big tables (each
   // element has its vertices, link list and gather terms, each link a few candidates, a list
-  // entry and, with linear bounds, a copy of them).
+  // entry, its packed copy for the bound sweeps and, with linear bounds, a copy of them; the
+  // sweeps also copy each element's radiosity).
   const int64_t element_bytes =
-      sizeof(Element) + 4 * sizeof(Vec3) + 3 * sizeof(std::vector<int>) +
+      sizeof(Element) + 4 * sizeof(Vec3) + 3 * sizeof(std::vector<int>) + 4 * sizeof(double) +
       memory_.terms_per_element * static_cast<int64_t>(sizeof(GatherTerm));
-  const int64_t link_bytes = sizeof(Link) + 5 * sizeof(int) +
+  const int64_t link_bytes = sizeof(Link) + 5 * sizeof(int) + 4 * sizeof(double) +
                              (method_ == BoundMethod::kLinear ? sizeof(FormFactorBounds) + 16 : 0);
   const int64_t bytes = memory_.resident_bytes + (elements - memory_.elements) * element_bytes +
                         (links - memory_.links) * link_bytes;
