@@ -315,20 +315,26 @@ TEST(Solver, OccluderRangesContainTheExactShadowedValues) {
 // the exact shadowed value at its centre and vertices. The upper bounds of partly hidden
 // elements come from the maximal emitter, the lower ones from the minimal emitter; with
 // linear bounds, from the links' linear bounds evaluated on each element below them.
+// A solve for the surface "floor" alone, keeping every leaf element's range.
+absl::StatusOr<SolveResult> floor_with_elements(const Scene& scene, Criterion c, double relative,
+                                                int64_t max_elements) {
+  Targets t;
+  t.criterion = c;
+  t.max_relative_width = relative;
+  t.outputs.surfaces = {"floor"};
+  t.budget.max_elements = max_elements;
+  SolveOptions o;
+  o.keep_elements = true;
+  return solve(scene, t, o);
+}
+
 TEST(Solver, ShadowedElementRangesContainTheExactValues) {
   const double m = 1000;
   const Scene scene = panel_blocker_floor(m, 2);
   const std::vector<Vec3>& occ = kBlocker;
   const ConvexPolygon panel = scene.surfaces[0].polygons[0];
   for (Criterion c : {Criterion::kExhaustive, Criterion::kExhaustiveLinear}) {
-    Targets t;
-    t.criterion = c;
-    t.max_relative_width = 0.05;
-    t.outputs.surfaces = {"floor"};
-    t.budget.max_elements = 4000;
-    SolveOptions o;
-    o.keep_elements = true;
-    auto r = solve(scene, t, o);
+    const auto r = floor_with_elements(scene, c, 0.05, 4000);
     ASSERT_TRUE(r.ok()) << r.status();
     int floor_elements = 0;
     for (const ElementSolution& e : r->elements) {
@@ -365,14 +371,7 @@ TEST(Solver, LinearBoundsNeedFewerLinksAndStayValid) {
   const ConvexPolygon panel = scene.surfaces[0].polygons[0];
   std::map<Criterion, SolveResult> results;
   for (Criterion c : {Criterion::kExhaustive, Criterion::kExhaustiveLinear}) {
-    Targets t;
-    t.criterion = c;
-    t.max_relative_width = 0.02;
-    t.outputs.surfaces = {"floor"};
-    t.budget.max_elements = 3000;
-    SolveOptions o;
-    o.keep_elements = true;
-    auto r = solve(scene, t, o);
+    const auto r = floor_with_elements(scene, c, 0.02, 3000);
     ASSERT_TRUE(r.ok()) << r.status();
     for (const ElementSolution& e : r->elements) {
       if (e.surface != 1) continue;
