@@ -6,8 +6,8 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "client/scene_json.h"
-#include "client/text_file.h"
 #include "client/solve_command.h"
+#include "client/text_file.h"
 
 namespace luxbound::client {
 namespace {

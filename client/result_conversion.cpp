@@ -9,6 +9,25 @@ void set_range(const Range& in, v1::Range* out) {
   out->set_estimate(in.estimate);
 }
 
+v1::StopReason to_proto(std::optional<StopReason> reason) {
+  if (!reason) return v1::STOP_REASON_UNSPECIFIED;
+  switch (*reason) {
+    case StopReason::kTargetsMet:
+      return v1::STOP_REASON_TARGETS_MET;
+    case StopReason::kMaxSeconds:
+      return v1::STOP_REASON_MAX_SECONDS;
+    case StopReason::kMaxElements:
+      return v1::STOP_REASON_MAX_ELEMENTS;
+    case StopReason::kMaxLinks:
+      return v1::STOP_REASON_MAX_LINKS;
+    case StopReason::kMaxMemory:
+      return v1::STOP_REASON_MAX_MEMORY;
+    case StopReason::kNoFurtherRefinement:
+      return v1::STOP_REASON_NO_FURTHER_REFINEMENT;
+  }
+  return v1::STOP_REASON_UNSPECIFIED;
+}
+
 }  // namespace
 
 v1::SolveResult to_proto_result(const SolveResult& result) {
@@ -57,6 +76,7 @@ v1::SolveResult to_proto_result(const SolveResult& result) {
   stats->set_seconds_iterate(result.stats.seconds_iterate);
   stats->set_peak_memory_bytes(result.stats.peak_memory_bytes);
   stats->set_refinement_rounds(result.stats.refinement_rounds);
+  stats->set_stop_reason(to_proto(result.stats.stop_reason));
   out.set_all_targets_met(result.all_targets_met);
   return out;
 }

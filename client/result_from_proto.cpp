@@ -5,6 +5,25 @@ namespace {
 
 Range range_of(const v1::Range& r) { return {r.lower(), r.upper(), r.estimate()}; }
 
+std::optional<StopReason> from_proto(v1::StopReason reason) {
+  switch (reason) {
+    case v1::STOP_REASON_TARGETS_MET:
+      return StopReason::kTargetsMet;
+    case v1::STOP_REASON_MAX_SECONDS:
+      return StopReason::kMaxSeconds;
+    case v1::STOP_REASON_MAX_ELEMENTS:
+      return StopReason::kMaxElements;
+    case v1::STOP_REASON_MAX_LINKS:
+      return StopReason::kMaxLinks;
+    case v1::STOP_REASON_MAX_MEMORY:
+      return StopReason::kMaxMemory;
+    case v1::STOP_REASON_NO_FURTHER_REFINEMENT:
+      return StopReason::kNoFurtherRefinement;
+    default:  // unspecified, or a reason newer than this client
+      return std::nullopt;
+  }
+}
+
 }  // namespace
 
 SolveResult from_proto_result(const v1::SolveResult& result) {
@@ -49,6 +68,7 @@ SolveResult from_proto_result(const v1::SolveResult& result) {
   out.stats.seconds_iterate = st.seconds_iterate();
   out.stats.peak_memory_bytes = st.peak_memory_bytes();
   out.stats.refinement_rounds = st.refinement_rounds();
+  out.stats.stop_reason = from_proto(st.stop_reason());
   out.all_targets_met = result.all_targets_met();
   return out;
 }

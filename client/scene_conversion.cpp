@@ -59,7 +59,6 @@ absl::StatusOr<Surface> to_engine_surface(const v1::Surface& in, const std::stri
   return out;
 }
 
-
 template <class T>
 T or_default(T value, T fallback) {
   return value == 0 ? fallback : value;

@@ -78,6 +78,29 @@ std::string describe_targets(const SummaryContext& targets) {
   return absl::StrJoin(parts, " and ");
 }
 
+// Why a solve that missed a target stopped, naming the flag that sets the limit.
+std::string why_stopped(std::optional<StopReason> reason) {
+  if (!reason) {
+    return "the solver ran out of budget (--max-seconds, --max-elements, --max-links, "
+           "--max-memory-mib) or could refine no further";
+  }
+  switch (*reason) {
+    case StopReason::kMaxSeconds:
+      return "the time budget ran out (--max-seconds)";
+    case StopReason::kMaxElements:
+      return "the element budget ran out (--max-elements)";
+    case StopReason::kMaxLinks:
+      return "the link budget ran out (--max-links)";
+    case StopReason::kMaxMemory:
+      return "the memory budget ran out (--max-memory-mib)";
+    case StopReason::kNoFurtherRefinement:
+    case StopReason::kTargetsMet:  // not with a missed target; kept for completeness
+      return "no split was left that would narrow the missed ranges (elements at the minimum "
+             "size)";
+  }
+  return "";
+}
+
 struct Worst {
   std::string what;  // "point desk" or "grid workplane cell (3, 0)"
   std::optional<Vec3> position;
@@ -251,8 +274,7 @@ void print_solve_summary(const SummaryContext& context, const SolveResult& resul
   if (result.all_targets_met) {
     out << "all met\n";
   } else {
-    out << "NOT all met: the solver ran out of budget (--max-seconds, --max-elements) or could "
-           "refine no further"
+    out << "NOT all met: " << why_stopped(result.stats.stop_reason)
         << (criterion_is_guaranteed(context.criterion) ? "; the ranges above are still guaranteed"
                                                        : "")
         << "\n";

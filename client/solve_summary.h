@@ -20,8 +20,7 @@ struct SummaryContext {
   const luxbound::Scene* scene = nullptr;
   luxbound::Criterion criterion = luxbound::Criterion::kExhaustive;
   std::optional<double> max_width_lux, max_relative_width;
-  // A result from the server (`luxbound result`): no refinement-round count (the v1 result
-  // has none) and the peak memory is the server process's.
+  // A result from the server (`luxbound result`): the peak memory is the server process's.
   bool from_server = false;
 };
 

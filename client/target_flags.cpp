@@ -1,5 +1,6 @@
 #include "client/target_flags.h"
 
+#include <algorithm>
 #include <map>
 #include <vector>
 
@@ -78,6 +79,18 @@ void add_target_flags(CLI::App& command, TargetOptions& options) {
           "most hierarchy elements (default: the engine's, 200000)")
       ->type_name("N")
       ->check(positive_number());
+  command
+      .add_option_function<int64_t>(
+          "--max-links", [&options](const int64_t& n) { options.max_links = n; },
+          "most links (default: the engine's, 5000000; each takes about 180 bytes)")
+      ->type_name("N")
+      ->check(positive_number());
+  command
+      .add_option_function<int64_t>(
+          "--max-memory-mib", [&options](const int64_t& n) { options.max_memory_mib = n; },
+          "most memory the solve may grow to, MiB (default: the engine's, 4096)")
+      ->type_name("M")
+      ->check(positive_number());
 }
 
 v1::Targets make_targets(const TargetOptions& options) {
@@ -87,6 +100,12 @@ v1::Targets make_targets(const TargetOptions& options) {
   targets.set_criterion(options.criterion);
   targets.mutable_budget()->set_max_seconds(options.max_seconds);
   if (options.max_elements) targets.mutable_budget()->set_max_elements(*options.max_elements);
+  if (options.max_links) targets.mutable_budget()->set_max_links(*options.max_links);
+  if (options.max_memory_mib) {
+    // Capped so the bytes fit in int64 (2^42 MiB is no limit on any machine).
+    const int64_t mib = std::min(*options.max_memory_mib, int64_t{1} << 42);
+    targets.mutable_budget()->set_max_memory_bytes(mib << 20);
+  }
   // Outputs left empty: the engine's default, every point and grid, and every surface when the
   // scene has neither. Surfaces that reflect or emit are reported anyway, as non-targets.
   return targets;
@@ -99,6 +118,8 @@ std::string flag_of(std::string_view targets_field) {
       {"criterion", "--criterion"},
       {"budget.max_seconds", "--max-seconds"},
       {"budget.max_elements", "--max-elements"},
+      {"budget.max_links", "--max-links"},
+      {"budget.max_memory_bytes", "--max-memory-mib"},
   };
   const auto it = kFlags.find(targets_field);
   return std::string(it == kFlags.end() ? targets_field : it->second);

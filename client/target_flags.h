@@ -20,13 +20,15 @@ struct TargetOptions {
   std::optional<double> target_width_lux;  // Targets.max_width_lux
   std::optional<double> target_relative;   // Targets.max_relative_width
   luxbound::v1::Criterion criterion = luxbound::v1::CRITERION_EXHAUSTIVE;
-  double max_seconds = 60;              // Budget.max_seconds
-  std::optional<int64_t> max_elements;  // Budget.max_elements; unset: the engine's default
+  double max_seconds = 60;                // Budget.max_seconds
+  std::optional<int64_t> max_elements;    // Budget.max_elements; unset: the engine's default
+  std::optional<int64_t> max_links;       // Budget.max_links; unset: the engine's default
+  std::optional<int64_t> max_memory_mib;  // Budget.max_memory_bytes / 2^20; unset: default
 };
 
-// Adds --target-width-lux, --target-relative, --criterion, --max-seconds and --max-elements
-// to `command`; parsing fills `options`, which must outlive the parse. Bad values fail the
-// parse (exit 2).
+// Adds --target-width-lux, --target-relative, --criterion, --max-seconds, --max-elements,
+// --max-links and --max-memory-mib to `command`; parsing fills `options`, which must outlive the
+// parse. Bad values fail the parse (exit 2).
 void add_target_flags(CLI::App& command, TargetOptions& options);
 
 // A number > 0 (for flags such as --threads).

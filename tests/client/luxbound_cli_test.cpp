@@ -93,6 +93,15 @@ TEST(LuxboundSolve, SolvesTheCornellReferenceScene) {
   EXPECT_THAT(run.out, Not(HasSubstr("EN 12464-1")));  // the verdict is the demo's
 }
 
+TEST(LuxboundSolve, SaysWhichBudgetEndedTheSolve) {
+  const RunResult links = run_luxbound({"solve", kCornell, "--max-links", "20000"});
+  ASSERT_EQ(links.exit_code, 0) << links.err;
+  EXPECT_THAT(links.out, HasSubstr("NOT all met: the link budget ran out (--max-links)"));
+  const RunResult memory = run_luxbound({"solve", kCornell, "--max-memory-mib", "1"});
+  ASSERT_EQ(memory.exit_code, 0) << memory.err;
+  EXPECT_THAT(memory.out, HasSubstr("NOT all met: the memory budget ran out (--max-memory-mib)"));
+}
+
 TEST(LuxboundSolve, BaselineCriterionSaysItsRangesAreEstimates) {
   const RunResult run =
       run_luxbound({"solve", "--demo", "--criterion", "hanrahan", "--max-elements", "2000"});
@@ -153,6 +162,8 @@ TEST(LuxboundSolve, BadCommandLinesExitWithTwo) {
            {"solve", "--demo", "--criterion", "bogus"},
            {"solve", "--demo", "--threads", "0"},
            {"solve", "--demo", "--max-seconds", "0"},
+           {"solve", "--demo", "--max-links", "0"},
+           {"solve", "--demo", "--max-memory-mib", "-5"},
            {"solve", "--demo", kCornell},
            {"solve", kCornell, "--dump-scene", "x.json"},
            {"frobnicate"},
@@ -168,8 +179,9 @@ TEST(LuxboundSolve, BadCommandLinesExitWithTwo) {
 TEST(LuxboundSolve, HelpDescribesTheFlags) {
   const RunResult run = run_luxbound({"solve", "--help"});
   EXPECT_EQ(run.exit_code, 0);
-  for (const char* flag : {"--target-width-lux", "--target-relative", "--criterion", "--threads",
-                           "--max-seconds", "--max-elements", "--out", "--demo", "--dump-scene"}) {
+  for (const char* flag :
+       {"--target-width-lux", "--target-relative", "--criterion", "--threads", "--max-seconds",
+        "--max-elements", "--max-links", "--max-memory-mib", "--out", "--demo", "--dump-scene"}) {
     EXPECT_THAT(run.out, HasSubstr(flag));
   }
   EXPECT_THAT(run.out, HasSubstr("the same for any count"));

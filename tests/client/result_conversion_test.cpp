@@ -42,7 +42,9 @@ SolveResult sample_result() {
              .refinement_rounds = 7,
              .seconds_total = 1.5,
              .seconds_refine = 1.0,
-             .seconds_iterate = 0.25};
+             .seconds_iterate = 0.25,
+             .peak_memory_bytes = 0,
+             .stop_reason = StopReason::kMaxSeconds};
   r.all_targets_met = false;
   return r;
 }
@@ -102,6 +104,7 @@ TEST(ToProtoResult, CarriesOverStatsAndTheOverallVerdict) {
   EXPECT_EQ(stats.seconds_iterate(), 0.25);
   EXPECT_EQ(stats.shadow_rays(), 0);  // not counted by the engine
   EXPECT_EQ(stats.peak_memory_bytes(), 0);
+  EXPECT_EQ(stats.stop_reason(), v1::STOP_REASON_MAX_SECONDS);
   EXPECT_FALSE(out.all_targets_met());
   in.all_targets_met = true;
   EXPECT_TRUE(to_proto_result(in).all_targets_met());

@@ -66,6 +66,7 @@ TEST(Solver, SingleEmitterOverABlackFloorGivesExactPointValues) {
     EXPECT_TRUE(p.guaranteed);
   }
   EXPECT_NEAR(r.points[0].illuminance_lux.estimate, m * 0.5541264240, 1e-6);
+  EXPECT_EQ(r.stats.stop_reason, StopReason::kTargetsMet);
 }
 
 TEST(Solver, KeptElementsTileTheSurfacesAndContainTheExactIrradiance) {
@@ -126,8 +127,35 @@ TEST(Solver, FurnaceRangesContainTheExactValueAndNarrowWithTheBudget) {
     }
     EXPECT_LT(widest, previous) << "budget " << elements;
     EXPECT_FALSE(r.all_targets_met);  // 1% is out of reach at these budgets
+    EXPECT_EQ(r.stats.stop_reason, StopReason::kMaxElements) << "budget " << elements;
     previous = widest;
   }
+}
+
+TEST(Solver, SaysWhichLimitStoppedIt) {
+  // The furnace box again, with a target out of reach: each limit in turn ends the solve.
+  Scene scene;
+  const auto faces = box_faces(1, 1.5, 2);
+  for (int i = 0; i < 6; ++i)
+    scene.surfaces.push_back(surface(std::to_string(i), {faces[i]}, 0.5, 100));
+  scene.points = {{"mid", {0.5, 0.75, 0.3}, {0, 0, 1}}};
+  auto stopped_by = [&](auto&& limit, const SolveOptions& options = {}) {
+    Targets t;
+    t.max_relative_width = 1e-4;
+    limit(t);
+    auto r = solve(scene, t, options);
+    EXPECT_TRUE(r.ok()) << r.status();
+    EXPECT_FALSE(r.ok() && r->all_targets_met);
+    return r.ok() ? r->stats.stop_reason : std::nullopt;
+  };
+  EXPECT_EQ(stopped_by([](Targets& t) { t.budget.max_links = 2000; }), StopReason::kMaxLinks);
+  EXPECT_EQ(stopped_by([](Targets& t) { t.budget.max_elements = 300; }), StopReason::kMaxElements);
+  EXPECT_EQ(stopped_by([](Targets& t) { t.budget.max_memory_bytes = 1 << 20; }),
+            StopReason::kMaxMemory);
+  EXPECT_EQ(stopped_by([](Targets& t) { t.budget.max_seconds = 1e-9; }), StopReason::kMaxSeconds);
+  SolveOptions unsplittable;
+  unsplittable.min_element_size_m = 10;  // larger than every face: nothing can be split
+  EXPECT_EQ(stopped_by([](Targets&) {}, unsplittable), StopReason::kNoFurtherRefinement);
 }
 
 TEST(Solver, EnergyBalanceInAClosedRoom) {

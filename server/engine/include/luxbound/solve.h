@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,17 @@ struct ElementSolution {
   Range irradiance_lux;        // valid at every point of the element (but see contact bounds)
 };
 
+// Why refinement stopped: the targets were met, a limit of Targets::budget was reached, or no
+// split was left that could narrow a missed range (elements at the minimum size).
+enum class StopReason {
+  kTargetsMet,
+  kMaxSeconds,
+  kMaxElements,
+  kMaxLinks,
+  kMaxMemory,
+  kNoFurtherRefinement,
+};
+
 struct SolveStats {
   int64_t elements = 0, links = 0, form_factor_evaluations = 0, shaft_tests = 0;
   int refinement_rounds = 0;
@@ -60,6 +72,8 @@ struct SolveStats {
   // The process's peak resident memory when the solve ended (Linux VmHWM; 0 where unknown).
   // It covers the whole process, so in a server it includes other jobs.
   int64_t peak_memory_bytes = 0;
+  // Always set by solve(); unset only in a result read back from a server that did not say.
+  std::optional<StopReason> stop_reason;
 };
 
 struct SolveResult {

@@ -138,7 +138,9 @@ class Solver {
   void parallel(size_t n, const F& f) {
     arena_.execute([&] { tbb::parallel_for(size_t{0}, n, f); });
   }
-  bool budget_left(int64_t planned_links = 0) const;
+  // The budget limit that `planned_links` more links would reach, if any.
+  std::optional<StopReason> spent_budget(int64_t planned_links = 0) const;
+  bool budget_left(int64_t planned_links = 0) const { return !spent_budget(planned_links); }
   bool time_left() const;
 
   const Scene& scene_;
@@ -629,7 +631,7 @@ bool Solver::time_left() const {
   return std::chrono::duration<double>(Clock::now() - start_).count() < targets_.budget.max_seconds;
 }
 
-bool Solver::budget_left(int64_t planned_links) const {
+std::optional<StopReason> Solver::spent_budget(int64_t planned_links) const {
   const Budget& b = targets_.budget;
   const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
   const int64_t elements = static_cast<int64_t>(tree_.elements().size());
@@ -647,8 +649,11 @@ bool Solver::budget_left(int64_t planned_links) const {
                         (links - memory_.links) * link_bytes;
   // Time: what the planned links will take to compute, at the last round's rate per link.
   const double planned_seconds = static_cast<double>(planned_links) * seconds_per_link_;
-  return elements < b.max_elements && links < b.max_links && bytes < b.max_memory_bytes &&
-         seconds + planned_seconds < b.max_seconds;
+  if (elements >= b.max_elements) return StopReason::kMaxElements;
+  if (links >= b.max_links) return StopReason::kMaxLinks;
+  if (bytes >= b.max_memory_bytes) return StopReason::kMaxMemory;
+  if (seconds + planned_seconds >= b.max_seconds) return StopReason::kMaxSeconds;
+  return std::nullopt;
 }
 
 std::optional<Solver::Split> Solver::plan_point_split(int index) {
@@ -932,10 +937,18 @@ absl::StatusOr<SolveResult> Solver::run() {
     if (options_.cancel && options_.cancel->load()) return absl::CancelledError("solve cancelled");
     memory_ = {resident_bytes(), current.stats.elements, current.stats.links,
                gathering_.term_count() / std::max<int64_t>(1, current.stats.elements)};
-    if (current.all_targets_met || !budget_left() || !refine_round(current)) {
+    std::optional<StopReason> stop;
+    if (current.all_targets_met) {
+      stop = StopReason::kTargetsMet;
+    } else if (!(stop = spent_budget()) && !refine_round(current)) {
+      // No split planned: the budget ran out meanwhile, or none would narrow a missed range.
+      stop = spent_budget().value_or(StopReason::kNoFurtherRefinement);
+    }
+    if (stop) {
       iterate_bounds(kFinalTolerance);
       current = results();
       current.stats.refinement_rounds = round;
+      current.stats.stop_reason = *stop;
       break;
     }
   }
