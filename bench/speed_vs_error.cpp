@@ -393,6 +393,25 @@ struct Violation {
   double lower, upper, reference, tolerance;
 };
 
+// The table's word for why a solve stopped (luxbound::SolveStats::stop_reason).
+std::string stop_name(std::optional<StopReason> reason) {
+  switch (reason.value_or(StopReason::kNoFurtherRefinement)) {
+    case StopReason::kTargetsMet:
+      return "target met";
+    case StopReason::kMaxSeconds:
+      return "time";
+    case StopReason::kMaxElements:
+      return "elements";
+    case StopReason::kMaxLinks:
+      return "links";
+    case StopReason::kMaxMemory:
+      return "memory";
+    case StopReason::kNoFurtherRefinement:
+      return "no split left";
+  }
+  return "";
+}
+
 struct Run {
   const CriterionInfo* criterion = nullptr;
   int64_t max_elements = 0;
@@ -657,17 +676,7 @@ int main(int argc, char** argv) {
           id = cell < ids.size() ? ids[cell] : "cell" + std::to_string(cell);
           ++cell;
         }
-        if (run.all_met) {
-          run.stop = "target met";
-        } else if (r->stats.elements >= budget) {
-          run.stop = "elements";
-        } else if (r->stats.seconds_total >= opt.max_seconds) {
-          run.stop = "time";
-        } else if (r->stats.links >= t.budget.max_links) {
-          run.stop = "links";
-        } else {
-          run.stop = "no split left";
-        }
+        run.stop = stop_name(r->stats.stop_reason);
         if (wall > opt.max_seconds) run.stop += " (over max_seconds)";
         if (!var.reference_from_finest) compute_metrics(run, var.reference);
         std::cerr << " " << fmt("%.2f", wall) << " s, " << run.stats.elements << " elements, "
@@ -948,7 +957,8 @@ int main(int argc, char** argv) {
           "before its budget\n\n"
        << "Columns: *budget* is `max_elements`; *time* the wall time of the `solve` call "
           "(steady_clock); *elements*, *links*, *FF evals* from `SolveStats`; *stop* why it "
-          "stopped (`elements`: the element budget, `time`: max_seconds, `target met`, `no "
+          "stopped (`SolveStats::stop_reason`: `elements` the element budget, `time` max_seconds, "
+          "`links`, `memory`, `target met`, `no "
           "split left`; `over max_seconds` when the call took longer than max_seconds: the "
           "solver checks its budget between rounds only); *max width* the largest `upper - lower` over the reference points and "
           "*max rel width* the largest `(upper - lower) / upper` (0 where upper = 0); *max err* "
