@@ -26,6 +26,7 @@ luxbound_test(shaft_test engine/visibility/shaft_test.cpp)
 luxbound_test(element_occlusion_test engine/visibility/element_occlusion_test.cpp)
 luxbound_test(point_occlusion_test engine/visibility/point_occlusion_test.cpp)
 find_package(embree 3 REQUIRED)  # imported targets are directory-scoped
+luxbound_test(embree_polygon_scene_test engine/visibility/embree_polygon_scene_test.cpp)
 luxbound_test(ray_scene_test engine/visibility/ray_scene_test.cpp)
 target_link_libraries(ray_scene_test PRIVATE embree)
 luxbound_test(shaft_rays_test engine/visibility/shaft_rays_test.cpp)

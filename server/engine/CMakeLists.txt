@@ -12,6 +12,7 @@ add_library(luxbound_engine
   src/visibility/shaft.cpp
   src/visibility/point_occlusion.cpp
   src/visibility/element_occlusion.cpp
+  src/visibility/embree_polygon_scene.cpp
   src/visibility/ray_scene.cpp
   src/hierarchy/element_tree.cpp
   src/solve/knapsack.cpp

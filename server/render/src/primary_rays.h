@@ -6,17 +6,11 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "luxbound/embree_polygon_scene.h"
 #include "luxbound/scene.h"
 #include "luxbound/vec3.h"
 
-// Embree's opaque handle types, so this header needs no Embree include.
-struct RTCDeviceTy;
-struct RTCSceneTy;
-
 namespace luxbound::render {
-
-// The one place where render geometry becomes Embree floats (ARCHITECTURE.md).
-float to_embree_float(double v);
 
 class PrimaryRays {
  public:
@@ -49,20 +43,11 @@ class PrimaryRays {
   int facet_count() const { return static_cast<int>(facets_.size()); }
 
  private:
-  struct DeviceRelease {
-    void operator()(RTCDeviceTy* device) const;
-  };
-  struct SceneRelease {
-    void operator()(RTCSceneTy* scene) const;
-  };
-
   PrimaryRays() = default;
 
-  std::unique_ptr<RTCDeviceTy, DeviceRelease> device_;  // declared first: released last
-  std::unique_ptr<RTCSceneTy, SceneRelease> scene_;
+  EmbreePolygonScene embree_;  // polygon ids are facet ids
   std::vector<Facet> facets_;
-  std::vector<int> triangle_facet_;  // Embree primID -> facet
-  std::vector<Vec3> facet_normal_;   // front normals, for the back-face filter
+  std::vector<Vec3> facet_normal_;  // front normals, for the back-face filter
 };
 
 }  // namespace luxbound::render

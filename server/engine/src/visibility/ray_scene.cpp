@@ -14,46 +14,6 @@
 namespace luxbound {
 namespace {
 
-// The one place where engine doubles become Embree floats (ARCHITECTURE.md).
-float to_embree_float(double v) { return static_cast<float>(v); }
-
-bool fits_float(double v) {
-  return std::isfinite(v) && std::fabs(v) <= std::numeric_limits<float>::max();
-}
-
-const char* error_name(RTCError e) {
-  switch (e) {
-    case RTC_ERROR_NONE:
-      return "no error";
-    case RTC_ERROR_UNKNOWN:
-      return "unknown error";
-    case RTC_ERROR_INVALID_ARGUMENT:
-      return "invalid argument";
-    case RTC_ERROR_INVALID_OPERATION:
-      return "invalid operation";
-    case RTC_ERROR_OUT_OF_MEMORY:
-      return "out of memory";
-    case RTC_ERROR_UNSUPPORTED_CPU:
-      return "unsupported CPU";
-    case RTC_ERROR_CANCELLED:
-      return "cancelled";
-  }
-  return "unrecognised error";
-}
-
-// The first error Embree recorded on this thread since the last check, as a status.
-absl::Status embree_status(RTCDevice device, const char* call) {
-  const RTCError e = rtcGetDeviceError(device);
-  if (e == RTC_ERROR_NONE) return absl::OkStatus();
-  return absl::InternalError(absl::StrCat("Embree ", call, " failed: ", error_name(e)));
-}
-
-// For a call that returned null: never OK, even if Embree recorded no error.
-absl::Status embree_failure(RTCDevice device, const char* call) {
-  absl::Status st = embree_status(device, call);
-  return st.ok() ? absl::InternalError(absl::StrCat("Embree ", call, " returned null")) : st;
-}
-
 // Embree passes our context pointer straight to the filter (documented for
 // RTCIntersectContext), so the query's data rides behind the Embree part.
 struct QueryContext {
@@ -134,21 +94,14 @@ std::vector<Vec3> stratified_points(const ConvexPolygon& p, int n, SampleRng& rn
 
 }  // namespace
 
-void RayScene::DeviceRelease::operator()(RTCDeviceTy* device) const { rtcReleaseDevice(device); }
-void RayScene::SceneRelease::operator()(RTCSceneTy* scene) const { rtcReleaseScene(scene); }
-
 RayScene::RayScene(RayScene&& other) noexcept
-    : device_(std::move(other.device_)),
-      scene_(std::move(other.scene_)),
-      triangle_polygon_(std::move(other.triangle_polygon_)),
+    : embree_(std::move(other.embree_)),
       polygon_count_(other.polygon_count_),
       rays_cast_(other.rays_cast_.load(std::memory_order_relaxed)) {}
 
 RayScene& RayScene::operator=(RayScene&& other) noexcept {
   if (this != &other) {
-    scene_ = std::move(other.scene_);
-    device_ = std::move(other.device_);
-    triangle_polygon_ = std::move(other.triangle_polygon_);
+    embree_ = std::move(other.embree_);
     polygon_count_ = other.polygon_count_;
     rays_cast_.store(other.rays_cast_.load(std::memory_order_relaxed), std::memory_order_relaxed);
   }
@@ -158,7 +111,6 @@ RayScene& RayScene::operator=(RayScene&& other) noexcept {
 RayScene::~RayScene() = default;
 
 absl::StatusOr<RayScene> RayScene::build(std::span<const ConvexPolygon> polygons) {
-  size_t vertex_count = 0, triangle_count = 0;
   for (size_t i = 0; i < polygons.size(); ++i) {
     const std::vector<Vec3>& v = polygons[i].vertices;
     if (v.size() < 3) {
@@ -166,75 +118,20 @@ absl::StatusOr<RayScene> RayScene::build(std::span<const ConvexPolygon> polygons
           absl::StrCat("polygons[", i, "]: ", v.size(), " vertices, at least 3 are needed"));
     }
     for (size_t j = 0; j < v.size(); ++j) {
-      if (!fits_float(v[j].x) || !fits_float(v[j].y) || !fits_float(v[j].z)) {
+      if (!fits_embree_float(v[j].x) || !fits_embree_float(v[j].y) || !fits_embree_float(v[j].z)) {
         return absl::InvalidArgumentError(
             absl::StrCat("polygons[", i, "]: vertex ", j, " is not finite or outside float range"));
       }
     }
-    vertex_count += v.size();
-    triangle_count += v.size() - 2;
   }
-  if (vertex_count > std::numeric_limits<unsigned>::max() ||
-      polygons.size() > static_cast<size_t>(std::numeric_limits<int>::max())) {
-    return absl::InvalidArgumentError("polygons: too many vertices for 32-bit Embree indices");
-  }
-
   RayScene s;
   s.polygon_count_ = static_cast<int>(polygons.size());
-  s.device_.reset(rtcNewDevice(nullptr));
-  if (!s.device_) return embree_failure(nullptr, "rtcNewDevice");
-  RTCDevice device = s.device_.get();
-  // Ignored ids need filter functions, and occluders block from both sides.
-  if (rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_FILTER_FUNCTION_SUPPORTED) != 1) {
-    return absl::FailedPreconditionError("Embree was built without filter functions");
-  }
-  if (rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_BACKFACE_CULLING_ENABLED) != 0) {
-    return absl::FailedPreconditionError("Embree was built with back-face culling");
-  }
-  s.scene_.reset(rtcNewScene(device));
-  if (!s.scene_) return embree_failure(device, "rtcNewScene");
-  RTCScene scene = s.scene_.get();
-  // ROBUST: no accuracy-reducing shortcuts; CONTEXT_FILTER: the per-query ignore list.
-  rtcSetSceneFlags(scene, static_cast<RTCSceneFlags>(RTC_SCENE_FLAG_ROBUST |
-                                                     RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION));
-  if (absl::Status st = embree_status(device, "rtcSetSceneFlags"); !st.ok()) return st;
-
-  if (triangle_count > 0) {
-    std::unique_ptr<RTCGeometryTy, void (*)(RTCGeometry)> geometry(
-        rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE), rtcReleaseGeometry);
-    if (!geometry) return embree_failure(device, "rtcNewGeometry");
-    auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geometry.get(), RTC_BUFFER_TYPE_VERTEX,
-                                                           0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-                                                           vertex_count));
-    auto* ib = static_cast<unsigned*>(
-        rtcSetNewGeometryBuffer(geometry.get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                3 * sizeof(unsigned), triangle_count));
-    if (!vb || !ib) return embree_failure(device, "rtcSetNewGeometryBuffer");
-    s.triangle_polygon_.reserve(triangle_count);
-    unsigned base = 0;
-    for (size_t i = 0; i < polygons.size(); ++i) {
-      const std::vector<Vec3>& v = polygons[i].vertices;
-      for (const Vec3& p : v) {
-        *vb++ = to_embree_float(p.x);
-        *vb++ = to_embree_float(p.y);
-        *vb++ = to_embree_float(p.z);
-      }
-      // Fan from vertex 0; the polygon's own vertices are shared, so its triangles meet
-      // on common float edges.
-      for (unsigned k = 1; k + 1 < v.size(); ++k) {
-        *ib++ = base;
-        *ib++ = base + k;
-        *ib++ = base + k + 1;
-        s.triangle_polygon_.push_back(static_cast<int>(i));
-      }
-      base += static_cast<unsigned>(v.size());
-    }
-    rtcCommitGeometry(geometry.get());
-    rtcAttachGeometry(scene, geometry.get());
-    if (absl::Status st = embree_status(device, "rtcAttachGeometry"); !st.ok()) return st;
-  }
-  rtcCommitScene(scene);
-  if (absl::Status st = embree_status(device, "rtcCommitScene"); !st.ok()) return st;
+  std::vector<std::span<const Vec3>> shapes;
+  shapes.reserve(polygons.size());
+  for (const ConvexPolygon& p : polygons) shapes.emplace_back(p.vertices);
+  absl::StatusOr<EmbreePolygonScene> embree = EmbreePolygonScene::build(shapes);
+  if (!embree.ok()) return embree.status();
+  s.embree_ = std::move(*embree);
   return s;
 }
 
@@ -244,14 +141,14 @@ double RayScene::end_margin(const Vec3& a, const Vec3& b) {
 
 bool RayScene::segment_blocked(const Vec3& a, const Vec3& b,
                                std::span<const int> ignore_ids) const {
-  if (!scene_ || !is_finite(a) || !is_finite(b)) return false;
+  if (!embree_.scene() || !is_finite(a) || !is_finite(b)) return false;
   const Vec3 d = b - a;
   const double length = norm(d);
   const double t0 = end_margin(a, b) / length;
   if (!(2 * t0 < 1)) return false;  // also catches length 0 (t0 = inf or nan)
   QueryContext q;
   rtcInitIntersectContext(&q.embree);
-  q.triangle_polygon = triangle_polygon_.data();
+  q.triangle_polygon = embree_.triangle_polygon().data();
   q.ignore = ignore_ids.data();
   q.ignore_count = ignore_ids.size();
   if (!ignore_ids.empty()) q.embree.filter = reject_ignored;
@@ -270,7 +167,7 @@ bool RayScene::segment_blocked(const Vec3& a, const Vec3& b,
   ray.id = 0;
   ray.flags = 0;
   rays_cast_.fetch_add(1, std::memory_order_relaxed);
-  rtcOccluded1(scene_.get(), &q.embree, &ray);
+  rtcOccluded1(embree_.scene(), &q.embree, &ray);
   return ray.tfar < 0;  // Embree sets tfar to -inf on a hit
 }
 

@@ -10,11 +10,8 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "luxbound/embree_polygon_scene.h"
 #include "luxbound/polygon.h"
-
-// Embree's opaque handle types (RTCDevice, RTCScene), so this header needs no Embree include.
-struct RTCDeviceTy;
-struct RTCSceneTy;
 
 namespace luxbound {
 
@@ -63,19 +60,9 @@ class RayScene {
   int64_t rays_cast() const { return rays_cast_.load(std::memory_order_relaxed); }
 
  private:
-  struct DeviceRelease {
-    void operator()(RTCDeviceTy* device) const;
-  };
-  struct SceneRelease {
-    void operator()(RTCSceneTy* scene) const;
-  };
-
   RayScene() = default;
 
-  // Declared before scene_ so the scene is released first.
-  std::unique_ptr<RTCDeviceTy, DeviceRelease> device_;
-  std::unique_ptr<RTCSceneTy, SceneRelease> scene_;
-  std::vector<int> triangle_polygon_;  // Embree primID -> polygon id
+  EmbreePolygonScene embree_;
   int polygon_count_ = 0;
   mutable std::atomic<int64_t> rays_cast_{0};
 };
