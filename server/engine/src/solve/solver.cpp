@@ -417,7 +417,7 @@ void Solver::iterate_bounds(double tolerance) {
   };
   std::vector<Radiosity> radiosity(el.size());
   auto snapshot = [&] {
-    for (size_t i = 0; i < el.size(); ++i) radiosity[i] = {el[i].b_min, el[i].b_max, el[i].b_est};
+    parallel(el.size(), [&](size_t i) { radiosity[i] = {el[i].b_min, el[i].b_max, el[i].b_est}; });
   };
   snapshot();
   // Jacobi sweeps: every leaf gathers from the previous iterate, so the order of the leaves,
@@ -426,6 +426,7 @@ void Solver::iterate_bounds(double tolerance) {
     double h_min, h_max, h_est, b_min, b_max, b_est;
   };
   std::vector<Next> next(leaves.size());
+  std::vector<double> moved(leaves.size());  // how far each leaf's bounds moved in a sweep
   // Per leaf, the dual knapsack threshold, exact at the first sweep.
   std::vector<double> threshold(leaves.size(), 0);
   for (int it = 0; it < kMaxIterations; ++it) {
@@ -500,12 +501,10 @@ void Solver::iterate_bounds(double tolerance) {
       n.b_max = std::max(n.b_min, std::min(e.b_max, emit + s.reflectance * n.h_max));
       n.b_est = std::clamp(emit + s.reflectance * n.h_est, n.b_min, n.b_max);
     });
-    double change = 0, scale = 1e-300;
-    for (size_t k = 0; k < leaves.size(); ++k) {
+    parallel(leaves.size(), [&](size_t k) {
       Element& e = el[leaves[k]];
       const Next& n = next[k];
-      change = std::max({change, n.b_min - e.b_min, e.b_max - n.b_max});
-      scale = std::max(scale, n.b_max);
+      moved[k] = std::max(n.b_min - e.b_min, e.b_max - n.b_max);
       e.h_min = n.h_min;
       e.h_max = n.h_max;
       e.h_est = n.h_est;
@@ -513,6 +512,11 @@ void Solver::iterate_bounds(double tolerance) {
       e.b_max = n.b_max;
       e.b_est = n.b_est;
       e.b_leaf_width = n.b_max - n.b_min;
+    });
+    double change = 0, scale = 1e-300;
+    for (size_t k = 0; k < leaves.size(); ++k) {
+      change = std::max(change, moved[k]);
+      scale = std::max(scale, next[k].b_max);
     }
     pull();
     snapshot();
@@ -795,13 +799,15 @@ bool Solver::refine_round(const SolveResult& current) {
   }
   // Element links: refine where the unmet answers are sensitive (importance, below).
   const std::vector<double> weight = importance(current, unmet_points, unmet_grid_ids);
+  std::vector<double> link_score(links_.size());
+  parallel(links_.size(),
+           [&](size_t i) { link_score[i] = weight[links_[i].receiver] * split_score(links_[i]); });
   double largest = 0;
   std::vector<std::pair<double, int>> scored;
   for (size_t i = 0; i < links_.size(); ++i) {
-    const double score = weight[links_[i].receiver] * split_score(links_[i]);
-    if (!(score > 0)) continue;
-    largest = std::max(largest, score);
-    scored.push_back({score, static_cast<int>(i)});
+    if (!(link_score[i] > 0)) continue;
+    largest = std::max(largest, link_score[i]);
+    scored.push_back({link_score[i], static_cast<int>(i)});
   }
   // Leaves under links with linear bounds: splitting the leaf narrows what it gathers from
   // those links without new links (index -1 - leaf in the ranking).
@@ -822,12 +828,19 @@ bool Solver::refine_round(const SolveResult& current) {
       scored.push_back({score, -1 - static_cast<int>(e)});
     }
   }
-  std::sort(scored.begin(), scored.end(), std::greater<>());
   // The top of the uncertainty: the candidates within a factor of 8 of the largest, but at
   // least 1/16 and at most 1/3 of the number of links per round, so that each round (a bound
-  // iteration over every link) buys a proportionate step.
+  // iteration over every link) buys a proportionate step. Only that prefix is sorted (pairs
+  // order totally, so it is the prefix a full sort would give).
   const size_t floor_count = std::max<size_t>(64, links_.size() / 16);
   const size_t cap = std::max<size_t>(floor_count, links_.size() / 3);
+  const size_t within_8 = static_cast<size_t>(std::count_if(
+      scored.begin(), scored.end(), [&](const auto& c) { return !(c.first < largest / 8); }));
+  const auto prefix =
+      scored.begin() +
+      static_cast<std::ptrdiff_t>(std::min({cap, std::max(within_8, floor_count), scored.size()}));
+  std::nth_element(scored.begin(), prefix, scored.end(), std::greater<>());
+  std::sort(scored.begin(), prefix, std::greater<>());
   for (size_t k = 0; k < scored.size() && k < cap; ++k) {
     if ((scored[k].first < largest / 8 && k >= floor_count) || !budget_left(3 * splits.size()))
       break;
