@@ -371,6 +371,8 @@ TEST_F(ServiceCliTest, DemoResultTableEndsWithTheOfficeVerdict) {
   EXPECT_THAT(table.out, HasSubstr("  desk_top "));
   EXPECT_THAT(table.out, HasSubstr("  workplane: E_min "));
   EXPECT_THAT(table.out, HasSubstr("EN 12464-1 office (work plane \"workplane\": E_avg >= 500 lx"));
+  // The stop reason came through the server, the job store and GetResult.
+  EXPECT_THAT(table.out, HasSubstr("NOT all met: the element budget ran out (--max-elements)"));
 }
 
 TEST_F(ServiceCliTest, BadNamesAndCommandLinesAreInvalidInput) {
