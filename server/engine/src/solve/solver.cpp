@@ -165,6 +165,7 @@ class Solver {
     int64_t resident_bytes = 0, elements = 0, links = 0, terms_per_element = 0;
   } memory_;
   double seconds_per_link_ = 0;  // wall time per new link in the last apply_splits()
+  double seconds_last_iteration_ = 0;  // wall time of the last iterate_bounds()
   tbb::task_arena arena_;
   Clock::time_point start_ = Clock::now();
 };
@@ -522,7 +523,8 @@ void Solver::iterate_bounds(double tolerance) {
     snapshot();
     if (change <= tolerance * scale || !time_left()) break;
   }
-  stats_.seconds_iterate += std::chrono::duration<double>(Clock::now() - t0).count();
+  seconds_last_iteration_ = std::chrono::duration<double>(Clock::now() - t0).count();
+  stats_.seconds_iterate += seconds_last_iteration_;
 }
 
 bool Solver::meets(const Range& r) const { return meets_targets(r, targets_); }
@@ -651,8 +653,11 @@ std::optional<StopReason> Solver::spent_budget(int64_t planned_links) const {
                              (method_ == BoundMethod::kLinear ? sizeof(FormFactorBounds) + 16 : 0);
   const int64_t bytes = memory_.resident_bytes + (elements - memory_.elements) * element_bytes +
                         (links - memory_.links) * link_bytes;
-  // Time: what the planned links will take to compute, at the last round's rate per link.
-  const double planned_seconds = static_cast<double>(planned_links) * seconds_per_link_;
+  // Time: what the planned links will take to compute, at the last round's rate per link, and
+  // the bound iterations still to come: the final, tighter one (about two of a round's) and,
+  // with planned links, the next round's.
+  const double planned_seconds = static_cast<double>(planned_links) * seconds_per_link_ +
+                                 (planned_links > 0 ? 3 : 2) * seconds_last_iteration_;
   if (elements >= b.max_elements) return StopReason::kMaxElements;
   if (links >= b.max_links) return StopReason::kMaxLinks;
   if (bytes >= b.max_memory_bytes) return StopReason::kMaxMemory;
