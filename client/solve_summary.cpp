@@ -80,11 +80,7 @@ std::string describe_targets(const SummaryContext& targets) {
 
 // Why a solve that missed a target stopped, naming the flag that sets the limit.
 std::string why_stopped(std::optional<StopReason> reason) {
-  if (!reason) {
-    return "the solver ran out of budget (--max-seconds, --max-elements, --max-links, "
-           "--max-memory-mib) or could refine no further";
-  }
-  switch (*reason) {
+  switch (reason.value_or(StopReason::kTargetsMet)) {
     case StopReason::kMaxSeconds:
       return "the time budget ran out (--max-seconds)";
     case StopReason::kMaxElements:
@@ -94,11 +90,13 @@ std::string why_stopped(std::optional<StopReason> reason) {
     case StopReason::kMaxMemory:
       return "the memory budget ran out (--max-memory-mib)";
     case StopReason::kNoFurtherRefinement:
-    case StopReason::kTargetsMet:  // not with a missed target; kept for completeness
       return "no split was left that would narrow the missed ranges (elements at the minimum "
              "size)";
+    case StopReason::kTargetsMet:  // a result that does not say (from an older server)
+      break;
   }
-  return "";
+  return "the solver ran out of budget (--max-seconds, --max-elements, --max-links, "
+         "--max-memory-mib) or could refine no further";
 }
 
 struct Worst {
