@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "sample_result.h"
+
 namespace luxbound::client {
 namespace {
 
@@ -13,44 +15,8 @@ void expect_range(const v1::Range& got, const Range& want) {
   EXPECT_EQ(got.estimate(), want.estimate);
 }
 
-SolveResult sample_result() {
-  SolveResult r;
-  r.points.push_back({"desk", {512, 538.25, 525}, true, true});
-  r.points.push_back({"corner", {0, 1e-3, 5e-4}, false, false});
-  GridResult grid;
-  grid.id = "workplane";
-  grid.cells = {{100, 110, 105}, {200, 230, 215}, {300, 301, 300.5}};
-  grid.e_min_lux = {100, 110, 105};
-  grid.e_avg_lux = {200, 213.7, 206.8};
-  grid.e_max_lux = {300, 301, 300.5};
-  grid.uniformity = {0.46, 0.55, 0.5};
-  grid.target_met = true;
-  r.grids.push_back(grid);
-  SurfaceResult surface;
-  surface.id = "floor";
-  surface.area_m2 = 24;
-  surface.e_min_lux = {1, 2, 1.5};
-  surface.e_avg_lux = {3, 4, 3.5};
-  surface.e_max_lux = {5, 6, 5.5};
-  surface.uniformity = {0.1, 0.6, 0.4};
-  surface.target_met = false;
-  r.surfaces.push_back(surface);
-  r.stats = {.elements = 1234,
-             .links = 56789,
-             .form_factor_evaluations = 987654,
-             .shaft_tests = 4321,
-             .refinement_rounds = 7,
-             .seconds_total = 1.5,
-             .seconds_refine = 1.0,
-             .seconds_iterate = 0.25,
-             .peak_memory_bytes = 0,
-             .stop_reason = StopReason::kMaxSeconds};
-  r.all_targets_met = false;
-  return r;
-}
-
 TEST(ToProtoResult, CarriesOverPoints) {
-  const SolveResult in = sample_result();
+  const SolveResult in = testing::sample_result();
   const v1::SolveResult out = to_proto_result(in);
   ASSERT_EQ(out.points_size(), 2);
   for (int i = 0; i < 2; ++i) {
@@ -63,11 +29,13 @@ TEST(ToProtoResult, CarriesOverPoints) {
 }
 
 TEST(ToProtoResult, CarriesOverGridsCellByCell) {
-  const SolveResult in = sample_result();
+  const SolveResult in = testing::sample_result();
   const v1::SolveResult out = to_proto_result(in);
   ASSERT_EQ(out.grids_size(), 1);
   const v1::GridResult& grid = out.grids(0);
   EXPECT_EQ(grid.id(), "workplane");
+  EXPECT_EQ(grid.count_u(), 3);
+  EXPECT_EQ(grid.count_v(), 1);
   ASSERT_EQ(grid.cells_size(), 3);
   for (int k = 0; k < 3; ++k) expect_range(grid.cells(k), in.grids[0].cells[k]);
   expect_range(grid.e_min_lux(), in.grids[0].e_min_lux);
@@ -78,7 +46,7 @@ TEST(ToProtoResult, CarriesOverGridsCellByCell) {
 }
 
 TEST(ToProtoResult, CarriesOverSurfaces) {
-  const SolveResult in = sample_result();
+  const SolveResult in = testing::sample_result();
   const v1::SolveResult out = to_proto_result(in);
   ASSERT_EQ(out.surfaces_size(), 1);
   const v1::SurfaceResult& surface = out.surfaces(0);
@@ -89,10 +57,11 @@ TEST(ToProtoResult, CarriesOverSurfaces) {
   expect_range(surface.e_max_lux(), in.surfaces[0].e_max_lux);
   expect_range(surface.uniformity(), in.surfaces[0].uniformity);
   EXPECT_FALSE(surface.target_met());
+  EXPECT_TRUE(surface.requested());
 }
 
 TEST(ToProtoResult, CarriesOverStatsAndTheOverallVerdict) {
-  SolveResult in = sample_result();
+  SolveResult in = testing::sample_result();
   v1::SolveResult out = to_proto_result(in);
   const v1::SolveStats& stats = out.stats();
   EXPECT_EQ(stats.elements(), 1234);
@@ -103,7 +72,8 @@ TEST(ToProtoResult, CarriesOverStatsAndTheOverallVerdict) {
   EXPECT_EQ(stats.seconds_refine(), 1.0);
   EXPECT_EQ(stats.seconds_iterate(), 0.25);
   EXPECT_EQ(stats.shadow_rays(), 0);  // not counted by the engine
-  EXPECT_EQ(stats.peak_memory_bytes(), 0);
+  EXPECT_EQ(stats.peak_memory_bytes(), 1 << 20);
+  EXPECT_EQ(stats.refinement_rounds(), 7);
   EXPECT_EQ(stats.stop_reason(), v1::STOP_REASON_MAX_SECONDS);
   EXPECT_FALSE(out.all_targets_met());
   in.all_targets_met = true;

@@ -1,58 +1,52 @@
+// from_proto_result: a result from the server reads back as the engine's result it came from.
 #include "client/result_from_proto.h"
 
 #include <gtest/gtest.h>
 
 #include "client/result_conversion.h"
+#include "sample_result.h"
 
 namespace luxbound::client {
 namespace {
 
-SolveResult small_result() {
-  SolveResult r;
-  r.points.push_back({"desk", {510, 540, 525}, true, true});
-  GridResult grid;
-  grid.id = "workplane";
-  grid.count_u = 2;
-  grid.count_v = 1;
-  grid.cells = {{1, 2, 1.5}, {3, 4, 3.5}};
-  grid.e_avg_lux = {2, 3, 2.5};
-  r.grids.push_back(grid);
-  SurfaceResult surface;
-  surface.id = "floor";
-  surface.area_m2 = 24;
-  surface.e_avg_lux = {3, 4, 3.5};
-  surface.requested = true;
-  r.surfaces.push_back(surface);
-  r.stats = {.elements = 12,
-             .links = 345,
-             .form_factor_evaluations = 678,
-             .shaft_tests = 9,
-             .refinement_rounds = 3,
-             .seconds_total = 1.5,
-             .seconds_refine = 1.0,
-             .seconds_iterate = 0.25,
-             .peak_memory_bytes = 1 << 20,
-             .stop_reason = StopReason::kMaxLinks};
-  return r;
+void expect_same(const Range& got, const Range& want) {
+  EXPECT_EQ(got.lower, want.lower);
+  EXPECT_EQ(got.upper, want.upper);
+  EXPECT_EQ(got.estimate, want.estimate);
 }
 
 TEST(FromProtoResult, UndoesToProtoResult) {
-  const SolveResult in = small_result();
+  const SolveResult in = testing::sample_result();
   const SolveResult out = from_proto_result(to_proto_result(in));
-  ASSERT_EQ(out.points.size(), 1u);
-  EXPECT_EQ(out.points[0].id, "desk");
-  EXPECT_EQ(out.points[0].illuminance_lux.lower, 510);
-  EXPECT_EQ(out.points[0].illuminance_lux.upper, 540);
+  ASSERT_EQ(out.points.size(), in.points.size());
+  for (size_t i = 0; i < in.points.size(); ++i) {
+    SCOPED_TRACE(i);
+    EXPECT_EQ(out.points[i].id, in.points[i].id);
+    expect_same(out.points[i].illuminance_lux, in.points[i].illuminance_lux);
+    EXPECT_EQ(out.points[i].target_met, in.points[i].target_met);
+    EXPECT_EQ(out.points[i].guaranteed, in.points[i].guaranteed);
+  }
   ASSERT_EQ(out.grids.size(), 1u);
-  ASSERT_EQ(out.grids[0].cells.size(), 2u);
-  EXPECT_EQ(out.grids[0].cells[1].upper, 4);
-  EXPECT_EQ(out.grids[0].e_avg_lux.estimate, 2.5);
+  const GridResult &grid = out.grids[0], &want = in.grids[0];
+  EXPECT_EQ(grid.id, want.id);
+  EXPECT_EQ(grid.count_u, want.count_u);
+  EXPECT_EQ(grid.count_v, want.count_v);
+  ASSERT_EQ(grid.cells.size(), want.cells.size());
+  for (size_t k = 0; k < want.cells.size(); ++k) expect_same(grid.cells[k], want.cells[k]);
+  expect_same(grid.e_avg_lux, want.e_avg_lux);
+  expect_same(grid.uniformity, want.uniformity);
+  EXPECT_EQ(grid.target_met, want.target_met);
   ASSERT_EQ(out.surfaces.size(), 1u);
+  EXPECT_EQ(out.surfaces[0].id, "floor");
+  EXPECT_EQ(out.surfaces[0].area_m2, 24);
+  expect_same(out.surfaces[0].e_max_lux, in.surfaces[0].e_max_lux);
   EXPECT_TRUE(out.surfaces[0].requested);
-  EXPECT_EQ(out.stats.links, 345);
-  EXPECT_EQ(out.stats.refinement_rounds, 3);
-  EXPECT_EQ(out.stats.peak_memory_bytes, 1 << 20);
-  EXPECT_EQ(out.stats.stop_reason, StopReason::kMaxLinks);
+  EXPECT_EQ(out.stats.links, in.stats.links);
+  EXPECT_EQ(out.stats.refinement_rounds, in.stats.refinement_rounds);
+  EXPECT_EQ(out.stats.seconds_total, in.stats.seconds_total);
+  EXPECT_EQ(out.stats.peak_memory_bytes, in.stats.peak_memory_bytes);
+  EXPECT_EQ(out.stats.stop_reason, in.stats.stop_reason);
+  EXPECT_EQ(out.all_targets_met, in.all_targets_met);
 }
 
 TEST(FromProtoResult, EveryStopReasonSurvivesTheRoundTrip) {
