@@ -37,7 +37,8 @@ demo: deps build
 	sh deploy/demo.sh $(BUILD_DIR)
 
 # Benchmarks run from their own Release (-O3) tree: the default tree is RelWithDebInfo.
-# The speed-against-error sweep takes about 10 minutes (up to 30 s per solve).
+# The speed-against-error sweep takes about 10 minutes (up to 30 s per solve), the time to a
+# guaranteed 10% on the demo about 5 more (up to 120 s per criterion).
 bench: deps
 	cmake -S . -B $(BENCH_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BENCH_DIR) -j $(JOBS) --target luxbound-bench-formfactor luxbound-bench-bounds luxbound-bench-speed-vs-error
@@ -45,6 +46,8 @@ bench: deps
 	$(BENCH_DIR)/bin/luxbound-bench-bounds
 	$(BENCH_DIR)/bin/luxbound-bench-speed-vs-error --out bench/results --max-seconds 30 \
 	  --budgets 1000,4000,16000,64000,256000
+	cmake --build $(BENCH_DIR) -j $(JOBS) --target luxbound
+	sh bench/time_to_target.sh $(BENCH_DIR)/bin/luxbound bench/results 0.1 120
 
 clean:
 	rm -rf $(BUILD_DIR) $(BENCH_DIR)
