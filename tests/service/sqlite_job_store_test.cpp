@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "absl/strings/str_cat.h"
 #include "server/service/sqlite_database.h"
 #include "service/temp_dir.h"
 
@@ -145,7 +146,7 @@ TEST(SqliteJobStore, ListPagesInSubmissionOrderAndFiltersByState) {
   testing::TempDir dir;
   auto store = open_store(dir);
   std::vector<std::string> all;
-  for (int i = 0; i < 7; ++i) all.push_back(create(*store, "s" + std::to_string(i)));
+  for (int i = 0; i < 7; ++i) all.push_back(create(*store, absl::StrCat("s", i)));
   // all[0] and all[1] run; all[1] is then cancelled (cancel_requested) and all[2] cancelled.
   ASSERT_TRUE(store->claim_next(kT0).ok());
   ASSERT_TRUE(store->claim_next(kT0).ok());
@@ -336,7 +337,7 @@ TEST(SqliteJobStore, ConcurrentCreatesAndClaimsLoseNothing) {
   for (int t = 0; t < kThreads; ++t) {
     threads.emplace_back([&, t] {
       for (int i = 0; i < kPerThread; ++i) {
-        const std::string id = create(*store, "t" + std::to_string(t));
+        const std::string id = create(*store, absl::StrCat("t", t));
         absl::StatusOr<std::optional<ClaimedJob>> c = store->claim_next(kT0);
         std::lock_guard lock(mu);
         created.insert(id);

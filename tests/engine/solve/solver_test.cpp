@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <map>
 
+#include "absl/strings/str_cat.h"
 #include "luxbound/form_factor.h"
 #include "luxbound/solve.h"
 #include "support/polygons.h"
@@ -319,7 +320,7 @@ TEST(Solver, OccluderRangesContainTheExactShadowedValues) {
   std::vector<Vec3> xs;
   for (double x : {-1.2, -0.6, -0.2, 0.0, 0.3, 0.7, 1.3}) {
     for (double y : {-0.9, 0.0, 0.5}) {
-      scene.points.push_back({"p" + std::to_string(xs.size()), {x, y, 0}, {0, 0, 1}});
+      scene.points.push_back({absl::StrCat("p", xs.size()), {x, y, 0}, {0, 0, 1}});
       xs.push_back({x, y, 0});
     }
   }
