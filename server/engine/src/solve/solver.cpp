@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <new>
 #include <numeric>
 #include <optional>
 #include <set>
@@ -46,6 +47,8 @@ constexpr double kFinalTolerance = 1e-9;
 // more than this many times the receiver's (measured on the demo office against 1, 2, 8, 16
 // and the old rule, larger area: 4 gave the narrowest work-plane ranges in the same time).
 constexpr double kSourceSplitRatio = 4;
+// The most links reserved ahead (72 bytes of address space each, see link_initial()).
+constexpr int64_t kMaxReservedLinks = int64_t{1} << 25;
 
 struct OutputPoint {
   std::string id;
@@ -333,6 +336,16 @@ void Solver::link_initial() {
     }
   }
   parallel(candidates.size(), [&](size_t i) { compute_link(candidates[i], occluders_, false); });
+  // Room for every link the budget allows, in address space only (pages are touched as links
+  // arrive): growing by reallocation moved each link about twice and cost a tenth of the solve.
+  // Where the system refuses that much address space, the table grows as before.
+  const Budget& b = targets_.budget;
+  try {
+    links_.reserve(static_cast<size_t>(std::clamp<int64_t>(
+        std::min<int64_t>(b.max_links, b.max_memory_bytes / static_cast<int64_t>(sizeof(Link))),
+        0, kMaxReservedLinks)));
+  } catch (const std::bad_alloc&) {
+  }
   for (Link& l : candidates) {
     if (l.f_max <= 0) continue;
     links_into_[l.receiver].push_back(static_cast<int>(links_.size()));
