@@ -167,7 +167,7 @@ class Solver {
   struct MemoryMark {
     int64_t resident_bytes = 0, elements = 0, links = 0, terms_per_element = 0;
   } memory_;
-  double seconds_per_link_ = 0;  // wall time per new link in the last apply_splits()
+  double seconds_per_link_ = 0;        // wall time per new link in the last apply_splits()
   double seconds_last_iteration_ = 0;  // wall time of the last iterate_bounds()
   tbb::task_arena arena_;
   Clock::time_point start_ = Clock::now();
@@ -342,8 +342,8 @@ void Solver::link_initial() {
   const Budget& b = targets_.budget;
   try {
     links_.reserve(static_cast<size_t>(std::clamp<int64_t>(
-        std::min<int64_t>(b.max_links, b.max_memory_bytes / static_cast<int64_t>(sizeof(Link))),
-        0, kMaxReservedLinks)));
+        std::min<int64_t>(b.max_links, b.max_memory_bytes / static_cast<int64_t>(sizeof(Link))), 0,
+        kMaxReservedLinks)));
   } catch (const std::bad_alloc&) {
   }
   for (Link& l : candidates) {
