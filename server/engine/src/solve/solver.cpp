@@ -374,7 +374,8 @@ void Solver::iterate_bounds(double tolerance) {
     rho_max = std::max(rho_max, s.reflectance);
   }
   const double b_ceiling = e_max / (1 - rho_max);  // sup of B over the scene (MATH.md 4)
-  gathering_.update(tree_, links_, links_into_, arena_);
+  // Only linear bounds make gather terms; the update would still walk every leaf's links.
+  if (method_ == BoundMethod::kLinear) gathering_.update(tree_, links_, links_into_, arena_);
   std::vector<int> leaves;
   for (int i = 0; i < static_cast<int>(el.size()); ++i)
     if (el[i].leaf()) leaves.push_back(i);
