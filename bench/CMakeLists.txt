@@ -19,3 +19,8 @@ target_compile_definitions(luxbound-bench-speed-vs-error PRIVATE
   LUXBOUND_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   LUXBOUND_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LUXBOUND_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+
+# Scaling with the number of polygons on generated furnished offices (README.md).
+add_executable(luxbound-bench-scaling scaling.cpp furnished_office.cpp)
+target_link_libraries(luxbound-bench-scaling
+  PRIVATE luxbound_client_core luxbound_engine luxbound_flags)

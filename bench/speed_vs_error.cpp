@@ -9,6 +9,8 @@
 //
 // Writes DIR/speed_vs_error.md (tables), DIR/speed_vs_error.dat (whitespace columns),
 // DIR/speed_vs_error.gp and, when gnuplot is on PATH, DIR/speed_vs_error.png. See README.md.
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -29,8 +31,7 @@
 #include <utility>
 #include <vector>
 
-#include <sys/stat.h>
-
+#include "bench/stop_names.h"
 #include "client/demo_scene.h"
 #include "client/scene_conversion.h"
 #include "client/scene_json.h"
@@ -152,11 +153,18 @@ bool add_cornell(const fs::path& shared, std::vector<Variant>& out) {
               << " is missing, malformed or does not match the scene's points\n";
     return false;
   }
-  Variant direct{"cornell-direct", "Cornell box, direct only (reflectances 0)",
-                 without_reflections(*scene), {}, false,
+  Variant direct{"cornell-direct",
+                 "Cornell box, direct only (reflectances 0)",
+                 without_reflections(*scene),
+                 {},
+                 false,
                  "`direct_lux` of ../shared/scenes/cornell/reference.csv (exact; tolerance: its "
                  "stated 0.02%, or its rounding if larger)"};
-  Variant total{"cornell-total", "Cornell box, with interreflections", *scene, {}, false,
+  Variant total{"cornell-total",
+                "Cornell box, with interreflections",
+                *scene,
+                {},
+                false,
                 "`total_lux` of ../shared/scenes/cornell/reference.csv (Radiance Monte Carlo; "
                 "tolerance: `total_uncertainty_lux`, 0.3% + run spread)"};
   direct.second_opinion = [scene = direct.scene](const std::string& id) -> std::optional<double> {
@@ -300,8 +308,8 @@ std::vector<GridPoint> grid_points(const CalculationGrid& g) {
   std::vector<GridPoint> out;
   for (int j = 0; j < g.count_v; ++j) {
     for (int i = 0; i < g.count_u; ++i) {
-      const Vec3 p = g.origin + g.edge_u * ((i + 0.5) / g.count_u) +
-                     g.edge_v * ((j + 0.5) / g.count_v);
+      const Vec3 p =
+          g.origin + g.edge_u * ((i + 0.5) / g.count_u) + g.edge_v * ((j + 0.5) / g.count_v);
       out.push_back({g.id + "[" + std::to_string(i) + "," + std::to_string(j) + "]", p, g.normal});
     }
   }
@@ -314,8 +322,11 @@ bool add_demo(std::vector<Variant>& out) {
     std::cerr << "demo office: skipped: " << scene.status() << "\n";
     return false;
   }
-  Variant direct{"demo-direct", "Demo office, direct only (reflectances 0)",
-                 without_reflections(*scene), {}, false,
+  Variant direct{"demo-direct",
+                 "Demo office, direct only (reflectances 0)",
+                 without_reflections(*scene),
+                 {},
+                 false,
                  "exact direct light computed here: sum of M F(point, luminaire) by "
                  "point_form_factor over the four panels (no occluder between any grid point and "
                  "any panel, checked); tolerance: the kernel's rounding bound"};
@@ -343,7 +354,11 @@ bool add_demo(std::vector<Variant>& out) {
     }
   }
   out.push_back(std::move(direct));
-  out.push_back({"demo-total", "Demo office, with interreflections", *scene, {}, true,
+  out.push_back({"demo-total",
+                 "Demo office, with interreflections",
+                 *scene,
+                 {},
+                 true,
                  "the estimate of the finest guaranteed run in this table (the narrowest largest "
                  "range)"});
   return true;
@@ -362,7 +377,11 @@ bool add_hard_case(std::vector<Variant>& out) {
     std::cerr << "hard case: skipped: " << (light.ok() ? floor.status() : light.status()) << "\n";
     return false;
   }
-  Variant v{"hard-case", "Hard case: wall luminaire meeting a black floor", {}, {}, false,
+  Variant v{"hard-case",
+            "Hard case: wall luminaire meeting a black floor",
+            {},
+            {},
+            false,
             "exact direct light computed here: M F(point, luminaire) by point_form_factor (the "
             "floor is black, nothing occludes); tolerance: the kernel's rounding bound"};
   v.scene.name = "wall-luminaire-on-black-floor";
@@ -393,24 +412,7 @@ struct Violation {
   double lower, upper, reference, tolerance;
 };
 
-// The table's word for why a solve stopped (luxbound::SolveStats::stop_reason).
-std::string stop_name(std::optional<StopReason> reason) {
-  switch (reason.value_or(StopReason::kNoFurtherRefinement)) {
-    case StopReason::kTargetsMet:
-      return "target met";
-    case StopReason::kMaxSeconds:
-      return "time";
-    case StopReason::kMaxElements:
-      return "elements";
-    case StopReason::kMaxLinks:
-      return "links";
-    case StopReason::kMaxMemory:
-      return "memory";
-    case StopReason::kNoFurtherRefinement:
-      return "no split left";
-  }
-  return "";
-}
+using bench::stop_name;
 
 struct Run {
   const CriterionInfo* criterion = nullptr;
@@ -463,7 +465,8 @@ void compute_metrics(Run& run, const std::vector<RefValue>& reference) {
   if (!rel_errors.empty()) {
     run.max_rel_err = rel_errors.back();
     const size_t n = rel_errors.size();
-    run.median_rel_err = n % 2 ? rel_errors[n / 2] : (rel_errors[n / 2 - 1] + rel_errors[n / 2]) / 2;
+    run.median_rel_err =
+        n % 2 ? rel_errors[n / 2] : (rel_errors[n / 2 - 1] + rel_errors[n / 2]) / 2;
   }
 }
 
@@ -551,8 +554,8 @@ std::string source_state() {
   if (head.empty()) return "unknown (no git)";
   const std::string dirty =
       command_output(git + " status --porcelain --untracked-files=no -- server/engine");
-  return "git " + head + (dirty.empty() ? ", server/engine clean"
-                                        : ", with uncommitted changes in server/engine");
+  return "git " + head +
+         (dirty.empty() ? ", server/engine clean" : ", with uncommitted changes in server/engine");
 }
 
 std::string cell(double v, const char* format = "%.3g") { return fmt(format, v); }
@@ -692,8 +695,8 @@ int main(int argc, char** argv) {
         const bool done = run.all_met || run.stop.rfind("no split left", 0) == 0;
         runs[vi].push_back(std::move(run));
         if (slow) {
-          std::cerr << "[" << var.key << "] " << ci.name << ": run took > "
-                    << opt.max_seconds << " s, rest of the sweep skipped\n";
+          std::cerr << "[" << var.key << "] " << ci.name << ": run took > " << opt.max_seconds
+                    << " s, rest of the sweep skipped\n";
           break;
         }
         if (done) {
@@ -714,8 +717,7 @@ int main(int argc, char** argv) {
         double best_w = 0;
         if (best)
           for (const auto& [id, range] : best->ranges) best_w = std::max(best_w, range.width());
-        if (!best || w < best_w ||
-            (w == best_w && run.stats.elements > best->stats.elements))
+        if (!best || w < best_w || (w == best_w && run.stats.elements > best->stats.elements))
           best = &run;
       }
       if (best) {
@@ -760,8 +762,8 @@ int main(int argc, char** argv) {
         auto name = [](const Run* r) {
           return std::string(r->criterion->name) + "@" + std::to_string(r->max_elements);
         };
-        disjoint.push_back({variants[vi].key, id, name(lo.first), name(hi.first), lo.second,
-                            hi.second});
+        disjoint.push_back(
+            {variants[vi].key, id, name(lo.first), name(hi.first), lo.second, hi.second});
       }
     }
   }
@@ -804,12 +806,11 @@ int main(int argc, char** argv) {
         dat << "# index " << index << ": " << variants[vi].key << " " << ci.name << "\n";
         for (const Run* r : rs) {
           auto pos = [](double v) { return v > 0 ? fmt("%.6g", v) : std::string("nan"); };
-          dat << r->max_elements << " " << fmt("%.6g", r->wall_s) << " " << r->stats.elements
-              << " " << r->stats.links << " " << r->stats.form_factor_evaluations << " "
+          dat << r->max_elements << " " << fmt("%.6g", r->wall_s) << " " << r->stats.elements << " "
+              << r->stats.links << " " << r->stats.form_factor_evaluations << " "
               << fmt("%.6g", r->max_width) << " " << pos(r->max_rel_width) << " "
-              << pos(r->max_abs_err) << " " << pos(r->max_rel_err) << " "
-              << pos(r->median_rel_err) << " "
-              << fmt("%.6g", r->count ? double(r->outside) / r->count : 0.0) << " "
+              << pos(r->max_abs_err) << " " << pos(r->max_rel_err) << " " << pos(r->median_rel_err)
+              << " " << fmt("%.6g", r->count ? double(r->outside) / r->count : 0.0) << " "
               << (ci.guaranteed ? 1 : 0) << "\n";
         }
         dat << "\n\n";
@@ -915,8 +916,10 @@ int main(int argc, char** argv) {
   if (!opt.plot) {
     plot_note = "plot skipped (--no-plot)";
   } else if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
-    plot_note = "gnuplot is not on PATH: no PNG (install gnuplot-nox, then run `gnuplot "
-                "speed_vs_error.gp` in " + opt.out.string() + ")";
+    plot_note =
+        "gnuplot is not on PATH: no PNG (install gnuplot-nox, then run `gnuplot "
+        "speed_vs_error.gp` in " +
+        opt.out.string() + ")";
     std::cerr << plot_note << "\n";
   } else {
     const std::string cmd = "cd " + shell_quote(opt.out.string()) + " && gnuplot speed_vs_error.gp";
@@ -944,9 +947,10 @@ int main(int argc, char** argv) {
        << "- date: " << started << "\n"
        << "- machine: " << std::thread::hardware_concurrency() << " hardware threads (nproc), "
        << model << "\n"
-       << "- build: " << LUXBOUND_BUILD_TYPE << ", " << "GCC " << __VERSION__ << "\n"
-       << "- source at run time: " << source_state() << "; this binary was built "
-       << binary_built() << " (`make bench` builds right before it runs)\n"
+       << "- build: " << LUXBOUND_BUILD_TYPE << ", "
+       << "GCC " << __VERSION__ << "\n"
+       << "- source at run time: " << source_state() << "; this binary was built " << binary_built()
+       << " (`make bench` builds right before it runs)\n"
        << "- load average at the end (/proc/loadavg): " << load << "\n"
        << "- total run time: " << fmt("%.0f", total_s) << " s\n"
        << "- every run: `luxbound::solve` on one thread, target max_relative_width = "
@@ -960,7 +964,8 @@ int main(int argc, char** argv) {
           "stopped (`SolveStats::stop_reason`: `elements` the element budget, `time` max_seconds, "
           "`links`, `memory`, `target met`, `no "
           "split left`; `over max_seconds` when the call took longer than max_seconds: the "
-          "solver checks its budget between rounds only); *max width* the largest `upper - lower` over the reference points and "
+          "solver checks its budget between rounds only); *max width* the largest `upper - lower` "
+          "over the reference points and "
           "*max rel width* the largest `(upper - lower) / upper` (0 where upper = 0); *max err* "
           "and *max rel err* the largest `|estimate - reference|` and `|estimate - reference| / "
           "reference` (reference > 0), *median rel err* its median; *outside* the reference "
@@ -985,11 +990,11 @@ int main(int argc, char** argv) {
       for (const Run& r : runs[vi]) {
         md << "| " << r.criterion->name << (r.is_reference ? " *reference*" : "") << " | "
            << (r.criterion->guaranteed ? "yes" : "no") << " | " << r.max_elements << " | "
-           << fmt("%.3f", r.wall_s) << " | " << r.stats.elements << " | " << r.stats.links
-           << " | " << r.stats.form_factor_evaluations << " | " << r.stop
-           << " | " << cell(r.max_width) << " | " << cell(r.max_rel_width) << " | "
-           << cell(r.max_abs_err) << " | " << cell(r.max_rel_err) << " | "
-           << cell(r.median_rel_err) << " | " << r.outside << "/" << r.count << " |\n";
+           << fmt("%.3f", r.wall_s) << " | " << r.stats.elements << " | " << r.stats.links << " | "
+           << r.stats.form_factor_evaluations << " | " << r.stop << " | " << cell(r.max_width)
+           << " | " << cell(r.max_rel_width) << " | " << cell(r.max_abs_err) << " | "
+           << cell(r.max_rel_err) << " | " << cell(r.median_rel_err) << " | " << r.outside << "/"
+           << r.count << " |\n";
       }
       md << "\n";
     }
@@ -1017,9 +1022,9 @@ int main(int argc, char** argv) {
             if (r.criterion != ci || r.count == 0 || r.max_rel_width > goal) continue;
             if (!best || r.wall_s < best->first) best = {{r.wall_s, r.stats.elements}};
           }
-          std::string text = best ? fmt("%.3g s", best->first) + " (" +
-                                        std::to_string(best->second) + " el.)"
-                                  : "not reached";
+          std::string text =
+              best ? fmt("%.3g s", best->first) + " (" + std::to_string(best->second) + " el.)"
+                   : "not reached";
           if (!ci->guaranteed) text = "*" + text + "*";
           md << text << " | ";
         }
@@ -1045,8 +1050,8 @@ int main(int argc, char** argv) {
             return g.variant == vi && g.v.point == x.point && g.v.lower == x.lower &&
                    g.v.upper == x.upper;
           });
-          const std::string name = std::string(r.criterion->name) + "@" +
-                                   std::to_string(r.max_elements);
+          const std::string name =
+              std::string(r.criterion->name) + "@" + std::to_string(r.max_elements);
           if (it == groups.end()) {
             groups.push_back({vi, x, {name}});
           } else {
@@ -1072,10 +1077,10 @@ int main(int argc, char** argv) {
         std::string second = "-";
         if (variants[g.variant].second_opinion) {
           const std::optional<double> e = variants[g.variant].second_opinion(x.point);
-          second = !e ? std::string("- (may be occluded)")
-                      : fmt("%.12g", *e) +
-                            (*e >= x.lower && *e <= x.upper ? " (inside the range)"
-                                                            : " (OUTSIDE the range)");
+          second =
+              !e ? std::string("- (may be occluded)")
+                 : fmt("%.12g", *e) + (*e >= x.lower && *e <= x.upper ? " (inside the range)"
+                                                                      : " (OUTSIDE the range)");
         }
         md << "| " << variants[g.variant].key << " | " << x.point << " | " << list << " | "
            << fmt("%.12g", x.lower) << " | " << fmt("%.12g", x.upper) << " | "
@@ -1116,18 +1121,18 @@ int main(int argc, char** argv) {
     for (const Run& r : runs[vi]) {
       if (!r.criterion->guaranteed) continue;
       for (const Violation& x : r.violations) {
-        std::cerr << "OUTSIDE A GUARANTEED RANGE: " << variants[vi].key << " "
-                  << r.criterion->name << "@" << r.max_elements << " " << x.point << ": ["
-                  << fmt("%.12g", x.lower) << ", " << fmt("%.12g", x.upper) << "] reference "
-                  << fmt("%.9g", x.reference) << " (tol " << fmt("%.3g", x.tolerance)
+        std::cerr << "OUTSIDE A GUARANTEED RANGE: " << variants[vi].key << " " << r.criterion->name
+                  << "@" << r.max_elements << " " << x.point << ": [" << fmt("%.12g", x.lower)
+                  << ", " << fmt("%.12g", x.upper) << "] reference " << fmt("%.9g", x.reference)
+                  << " (tol " << fmt("%.3g", x.tolerance)
                   << "), second opinion: " << second_opinion_text(variants[vi], x.point) << "\n";
       }
     }
   }
   for (const Disjoint& d : disjoint) {
     std::cerr << "DISJOINT GUARANTEED RANGES: " << d.variant << " " << d.point << ": " << d.run_a
-              << " [" << d.a.lower << ", " << d.a.upper << "] vs " << d.run_b << " ["
-              << d.b.lower << ", " << d.b.upper << "]\n";
+              << " [" << d.a.lower << ", " << d.a.upper << "] vs " << d.run_b << " [" << d.b.lower
+              << ", " << d.b.upper << "]\n";
   }
   std::cerr << "wrote " << md_path.string() << ", " << dat_path.string()
             << (png_written ? ", " + png_path.string() : std::string()) << " in "

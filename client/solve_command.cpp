@@ -49,7 +49,8 @@ CLI::App* add_solve_subcommand(CLI::App& app, SolveCommandOptions& options) {
   add_target_flags(*solve, options.targets);
   solve
       ->add_option("--threads", options.threads,
-                   "oneTBB worker threads for the solve (the result is the same for any count)")
+                   "oneTBB worker threads for the solve (the result is the same for any count; "
+                   "default: the machine's hardware threads)")
       ->type_name("N")
       ->check(positive_number())
       ->capture_default_str();

@@ -2,8 +2,10 @@
 // summary and optionally writes the result JSON.
 #pragma once
 
+#include <algorithm>
 #include <ostream>
 #include <string>
+#include <thread>
 
 #include "client/exit_codes.h"
 #include "client/scene_source.h"
@@ -19,8 +21,9 @@ struct SolveCommandOptions {
   SceneSource scene;            // the scene file, or the demo
   std::string dump_scene_path;  // if set: write the scene as JSON there and do not solve
   TargetOptions targets;        // targets and budget
-  int threads = 1;              // SolveOptions.threads: oneTBB threads for the solve
-  std::string out_path;         // if set: write the luxbound.v1.SolveResult JSON there
+  // SolveOptions.threads: oneTBB threads for the solve; by default the machine's cores.
+  int threads = std::max(1u, std::thread::hardware_concurrency());
+  std::string out_path;  // if set: write the luxbound.v1.SolveResult JSON there
 };
 
 // Adds the `solve` sub-command and its flags to `app`; parsing fills `options`, which must

@@ -7,9 +7,11 @@ add_library(luxbound_engine
   src/math/polygon_distance.cpp
   src/bounds/tangent_lp.cpp
   src/bounds/kernel_bound.cpp
+  src/bounds/kernel_derivatives.cpp
   src/bounds/geometric_bound.cpp
   src/bounds/form_factor_bounds.cpp
   src/visibility/shaft.cpp
+  src/visibility/occluder_bvh.cpp
   src/visibility/point_occlusion.cpp
   src/visibility/element_occlusion.cpp
   src/visibility/embree_polygon_scene.cpp

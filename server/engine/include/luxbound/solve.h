@@ -99,6 +99,10 @@ struct SolveOptions {
   double min_element_size_m = 1e-3;                  // elements are not split below this diameter
   int threads = 1;  // oneTBB worker threads for this solve (>= 1); results do not depend on it
   bool keep_elements = false;  // fill SolveResult::elements (for maps)
+  // Test every occluder against each initial link instead of gathering its candidates through
+  // the occluder hierarchy (the solver before it, kept for side-by-side benchmarks). Fewer
+  // candidates can only remove occluders proven to block nothing; the ranges hold either way.
+  bool test_every_occluder = false;
 };
 
 // The relative width (width / upper) a range must meet when the targets give neither width.

@@ -26,6 +26,7 @@
 #include "src/solve/leaf_gathering.h"
 #include "src/solve/link.h"
 #include "src/visibility/element_occlusion.h"
+#include "src/visibility/occluder_bvh.h"
 #include "src/visibility/point_occlusion.h"
 #include "src/visibility/shaft.h"
 
@@ -49,6 +50,9 @@ constexpr double kFinalTolerance = 1e-9;
 constexpr double kSourceSplitRatio = 4;
 // The most links reserved ahead (72 bytes of address space each, see link_initial()).
 constexpr int64_t kMaxReservedLinks = int64_t{1} << 25;
+// Initial links are computed in batches of about this many, with budget and cancel checks
+// between them (a batch of the demo takes a few milliseconds).
+constexpr size_t kLinkBatch = 4096;
 
 struct OutputPoint {
   std::string id;
@@ -101,7 +105,11 @@ class Solver {
 
  private:
   absl::Status select_outputs();
-  void link_initial();
+  // Links every root receiver and calculation point to every source (CANCELLED when asked).
+  absl::Status link_initial();
+  std::span<const Vec3> receiver_shape(const Link& l, bool point) const;
+  // A root link's candidate occluders: the BVH's polygons in boxes its shaft may meet.
+  std::vector<int> initial_candidates(const OccluderBvh& bvh, const Link& l, bool point) const;
   void compute_link(Link& l, const std::vector<int>& parent_candidates, bool point) const;
   void iterate_bounds(double tolerance);
   Range point_range(size_t p) const;  // irradiance at output point p, lux
@@ -158,7 +166,11 @@ class Solver {
   std::vector<Link> links_, point_links_;
   std::vector<std::vector<int>> links_into_;      // per element, indices into links_
   std::vector<std::vector<int>> links_of_point_;  // per point, indices into point_links_
-  std::vector<int> occluders_;                    // root elements that block light
+  // Receivers left without links when the budget ran out during the initial linking: each may
+  // see any source, so it gathers a form factor in [0, 1] from radiosity up to the ceiling.
+  std::vector<bool> unlinked_root_, unlinked_point_;
+  std::optional<StopReason> linking_stop_;
+  double b_ceiling_ = 0;     // sup of B over the scene, E_max / (1 - rho_max) (MATH.md 4)
   LeafGathering gathering_;  // per leaf, what it gathers through links with linear bounds
   SolveStats stats_;
   // Counted from parallel link computations; copied into the stats with the results.
@@ -229,30 +241,21 @@ absl::Status Solver::select_outputs() {
 
 void Solver::compute_link(Link& l, const std::vector<int>& parent_candidates, bool point) const {
   const Element& src = tree_.elements()[l.source];
-  std::span<const Vec3> receiver_shape;
-  Vec3 at, normal;
-  int receiver_polygon = -1;
-  if (point) {
-    at = points_[l.receiver].position;
-    normal = points_[l.receiver].normal;
-    receiver_shape = std::span<const Vec3>(&points_[l.receiver].position, 1);
-  } else {
-    const Element& r = tree_.elements()[l.receiver];
-    receiver_shape = r.poly.vertices;
-    receiver_polygon = r.root_polygon;
-  }
+  const std::span<const Vec3> shape = receiver_shape(l, point);
+  const int receiver_polygon = point ? -1 : tree_.elements()[l.receiver].root_polygon;
   for (int o : parent_candidates) {
     const Element& occ = tree_.elements()[o];
     if (occ.root_polygon == src.root_polygon || occ.root_polygon == receiver_polygon) continue;
     shaft_tests_.fetch_add(1, std::memory_order_relaxed);
-    if (!separated_from_shaft(receiver_shape, src.poly.vertices, occ.poly.vertices,
-                              occ.poly.normal)) {
+    if (!separated_from_shaft(shape, src.poly.vertices, occ.poly.vertices, occ.poly.normal)) {
       l.candidates.push_back(o);
     }
   }
   form_factor_evaluations_.fetch_add(1, std::memory_order_relaxed);
   if (point) {
-    const PointFormFactor f = point_form_factor(at, normal, src.poly, Derivatives::kNone);
+    const Vec3& at = points_[l.receiver].position;
+    const PointFormFactor f =
+        point_form_factor(at, points_[l.receiver].normal, src.poly, Derivatives::kNone);
     if (f.singular) {
       l.f_min = 0;
       l.f_max = 1;
@@ -262,7 +265,8 @@ void Solver::compute_link(Link& l, const std::vector<int>& parent_candidates, bo
     // From a point, each candidate's shadow on the source is exact (point_occlusion.h).
     std::vector<std::pair<int, const ConvexPolygon*>> occluders;
     for (int o : l.candidates) occluders.push_back({o, &tree_.elements()[o].poly});
-    const PointVisibility v = point_visibility(at, normal, src.poly, f.F, f.abs_error, occluders);
+    const PointVisibility v =
+        point_visibility(at, points_[l.receiver].normal, src.poly, f.F, f.abs_error, occluders);
     l.f_min = v.f_min;
     l.f_max = v.f_max;
     l.f_est = l.candidates.empty() ? f.F : (v.f_min + v.f_max) / 2;
@@ -322,20 +326,33 @@ void Solver::compute_link(Link& l, const std::vector<int>& parent_candidates, bo
   }
 }
 
-void Solver::link_initial() {
+std::span<const Vec3> Solver::receiver_shape(const Link& l, bool point) const {
+  if (point) return std::span<const Vec3>(&points_[l.receiver].position, 1);
+  return tree_.elements()[l.receiver].poly.vertices;
+}
+
+std::vector<int> Solver::initial_candidates(const OccluderBvh& bvh, const Link& l,
+                                            bool point) const {
+  if (options_.test_every_occluder) return bvh.ids();
+  std::vector<int> out;
+  int64_t box_tests = 0;
+  bvh.gather(ShaftAxes(receiver_shape(l, point), tree_.elements()[l.source].poly.vertices), out,
+             box_tests);
+  shaft_tests_.fetch_add(box_tests, std::memory_order_relaxed);
+  return out;
+}
+
+absl::Status Solver::link_initial() {
   auto& el = tree_.elements();
+  std::vector<std::pair<int, const ConvexPolygon*>> occluding;
   for (int r : tree_.roots())
-    if (el[r].is_occluder) occluders_.push_back(r);
+    if (el[r].is_occluder) occluding.push_back({r, &el[r].poly});
+  const OccluderBvh bvh(occluding);
   links_into_.assign(el.size(), {});
-  std::vector<Link> candidates;
-  for (int r : tree_.roots()) {
-    for (int s : tree_.roots()) {
-      if (!el[s].is_source || el[r].root_polygon == el[s].root_polygon) continue;
-      const bool receives_usefully = el[r].is_source || wanted_surface_[el[r].surface];
-      if (receives_usefully) candidates.push_back(Link::between(r, s));
-    }
-  }
-  parallel(candidates.size(), [&](size_t i) { compute_link(candidates[i], occluders_, false); });
+  links_of_point_.assign(points_.size(), {});
+  unlinked_root_.assign(el.size(), false);
+  unlinked_point_.assign(points_.size(), false);
+  memory_ = {resident_bytes(), static_cast<int64_t>(el.size()), 0, 0};
   // Room for every link the budget allows, in address space only (pages are touched as links
   // arrive): growing by reallocation moved each link about twice and cost a tenth of the solve.
   // Where the system refuses that much address space, the table grows as before.
@@ -346,39 +363,82 @@ void Solver::link_initial() {
         kMaxReservedLinks)));
   } catch (const std::bad_alloc&) {
   }
-  for (Link& l : candidates) {
-    if (l.f_max <= 0) continue;
-    links_into_[l.receiver].push_back(static_cast<int>(links_.size()));
-    links_.push_back(std::move(l));
+  std::vector<int> sources, receivers;
+  for (int r : tree_.roots()) {
+    if (el[r].is_source) sources.push_back(r);
+    if (el[r].is_source || wanted_surface_[el[r].surface]) receivers.push_back(r);
   }
-  candidates.clear();
-  links_of_point_.assign(points_.size(), {});
-  for (int p = 0; p < static_cast<int>(points_.size()); ++p)
-    for (int s : tree_.roots())
-      if (el[s].is_source) candidates.push_back(Link::between(p, s));
-  parallel(candidates.size(), [&](size_t i) { compute_link(candidates[i], occluders_, true); });
-  for (Link& l : candidates) {
-    if (l.f_max <= 0) continue;
-    links_of_point_[l.receiver].push_back(static_cast<int>(point_links_.size()));
-    point_links_.push_back(std::move(l));
+  // Each receiver with all of its sources, in batches of whole receivers. Before each batch
+  // the cancel flag and the budget (its links at the last batch's rate) are checked; once the
+  // budget is spent the receivers left get no links and keep valid ranges through
+  // unlinked_root_ / unlinked_point_, and the solve stops at its first round.
+  auto link_all = [&](size_t count, bool point, const auto& receiver_of,
+                      std::vector<bool>& unlinked, std::vector<Link>& table,
+                      std::vector<std::vector<int>>& lists) -> absl::Status {
+    std::vector<Link> batch;
+    for (size_t next = 0; next < count;) {
+      if (linking_stop_) {
+        for (; next < count; ++next) unlinked[receiver_of(next)] = true;
+        break;
+      }
+      batch.clear();
+      size_t end = next;
+      for (; end < count && batch.size() < kLinkBatch; ++end) {
+        const int r = receiver_of(end);
+        for (int s : sources)
+          if (point || el[r].root_polygon != el[s].root_polygon)
+            batch.push_back(Link::between(r, s));
+      }
+      if (options_.cancel && options_.cancel->load())
+        return absl::CancelledError("solve cancelled");
+      if ((linking_stop_ = spent_budget(static_cast<int64_t>(batch.size())))) continue;
+      const auto t0 = Clock::now();
+      parallel(batch.size(), [&](size_t i) {
+        compute_link(batch[i], initial_candidates(bvh, batch[i], point), point);
+      });
+      if (!batch.empty()) {
+        seconds_per_link_ = std::chrono::duration<double>(Clock::now() - t0).count() /
+                            static_cast<double>(batch.size());
+      }
+      for (Link& l : batch) {
+        if (l.f_max <= 0) continue;
+        lists[l.receiver].push_back(static_cast<int>(table.size()));
+        table.push_back(std::move(l));
+      }
+      next = end;
+    }
+    return absl::OkStatus();
+  };
+  if (auto s = link_all(
+          receivers.size(), false, [&](size_t k) { return receivers[k]; }, unlinked_root_, links_,
+          links_into_);
+      !s.ok()) {
+    return s;
   }
+  return link_all(
+      points_.size(), true, [](size_t k) { return static_cast<int>(k); }, unlinked_point_,
+      point_links_, links_of_point_);
 }
 
 void Solver::iterate_bounds(double tolerance) {
   auto& el = tree_.elements();
   const auto t0 = Clock::now();
-  double e_max = 0, rho_max = 0;
-  for (const Surface& s : scene_.surfaces) {
-    if (s.role != SurfaceRole::kNormal) continue;
-    e_max = std::max(e_max, s.exitance_lm_per_m2);
-    rho_max = std::max(rho_max, s.reflectance);
-  }
-  const double b_ceiling = e_max / (1 - rho_max);  // sup of B over the scene (MATH.md 4)
+  const double b_ceiling = b_ceiling_;
   // Only linear bounds make gather terms; the update would still walk every leaf's links.
   if (method_ == BoundMethod::kLinear) gathering_.update(tree_, links_, links_into_, arena_);
   std::vector<int> leaves;
   for (int i = 0; i < static_cast<int>(el.size()); ++i)
     if (el[i].leaf()) leaves.push_back(i);
+  // Leaves below a root left unlinked (budget spent while linking): see unlinked_root_.
+  std::vector<char> unlinked(leaves.size(), 0);
+  if (linking_stop_) {
+    for (size_t k = 0; k < leaves.size(); ++k) {
+      int root = leaves[k];
+      while (el[root].parent >= 0) root = el[root].parent;
+      unlinked[k] = unlinked_root_[root];
+    }
+  }
+  const KnapsackItem anything{b_ceiling, 0, 1};
   // Interior elements in child-before-parent order for the pulls.
   std::vector<int> interior;
   for (int i = static_cast<int>(el.size()) - 1; i >= 0; --i)
@@ -479,10 +539,12 @@ void Solver::iterate_bounds(double tolerance) {
               }
               items.push_back({src.b_max, lo, hi});
             });
+        if (unlinked[k]) items.push_back(anything);
         threshold[k] = knapsack_upper(items).threshold;
       }
       const double lambda = threshold[k];
       double h_est = 0, lower = 0, dual = lambda;
+      if (unlinked[k]) dual += knapsack_dual_term(anything, lambda);
       std::array<double, 4> lower_at{}, dual_at{};
       visit(
           [&](const Radiosity& src, double f_min, double f_max, double f_est) {
@@ -563,6 +625,7 @@ Range Solver::point_range(size_t p) const {
     r.estimate += l.f_est * s.b_est;
     items.push_back({s.b_max, l.f_min, l.f_max});
   }
+  if (unlinked_point_[p]) items.push_back({b_ceiling_, 0, 1});  // it may see any source
   r.upper = std::max(r.lower, knapsack_upper(items).value);
   r.estimate = std::clamp(r.estimate, r.lower, r.upper);
   return r;
@@ -938,7 +1001,14 @@ std::vector<double> Solver::importance(const SolveResult& current,
 
 absl::StatusOr<SolveResult> Solver::run() {
   if (auto s = select_outputs(); !s.ok()) return s;
-  link_initial();
+  double e_max = 0, rho_max = 0;
+  for (const Surface& s : scene_.surfaces) {
+    if (s.role != SurfaceRole::kNormal) continue;
+    e_max = std::max(e_max, s.exitance_lm_per_m2);
+    rho_max = std::max(rho_max, s.reflectance);
+  }
+  b_ceiling_ = e_max / (1 - rho_max);
+  if (auto s = link_initial(); !s.ok()) return s;
   SolveResult current;
   for (int round = 0;; ++round) {
     iterate_bounds(kRoundTolerance);
@@ -972,6 +1042,8 @@ absl::StatusOr<SolveResult> Solver::run() {
     std::optional<StopReason> stop;
     if (current.all_targets_met) {
       stop = StopReason::kTargetsMet;
+    } else if (linking_stop_) {
+      stop = linking_stop_;  // no refinement on an unfinished linking
     } else if (!(stop = spent_budget()) && !refine_round(current)) {
       // No split planned: the budget ran out meanwhile, or none would narrow a missed range.
       stop = spent_budget().value_or(StopReason::kNoFurtherRefinement);

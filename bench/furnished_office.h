@@ -1,0 +1,13 @@
+// Furnished open-plan offices of any size, generated the way a CAD export looks (issue 14): a
+// k x k array of 3 m x 3 m desk cells, each with a desk (a slab on two panel legs), a chair
+// (a seat slab and a back), a low partition and a ceiling panel, in one room with a work-plane
+// grid at 0.8 m every 0.5 m. Every cell adds 21 polygons to the room's 6.
+#pragma once
+
+#include "luxbound/v1/scene.pb.h"
+
+namespace luxbound::bench {
+
+luxbound::v1::Scene furnished_office(int cells_per_side);
+
+}  // namespace luxbound::bench

@@ -1,0 +1,207 @@
+// How the solver scales with the number of polygons (issue 14): furnished offices of growing
+// size (bench/furnished_office.h), each solved in a child process of its own so that its peak
+// memory is its own. Reports the time to the first complete guaranteed answer (the end of the
+// initial linking and the first bound iterations), the work-plane widths when the budget ends,
+// links, shaft tests (box and polygon tests), peak memory and why the solve stopped; with
+// --compare, the same solve with every occluder tested per initial link (no hierarchy) beside
+// it, alternating, for the sizes where that finishes.
+//
+//   luxbound-bench-scaling [--sizes 1,2,4,6] [--max-seconds S] [--threads N]
+//                          [--compare-up-to K] [--out DIR] [--write-scene K FILE]
+//
+// Writes DIR/scaling.md (default bench/results). A plain program: one solve is seconds long.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench/furnished_office.h"
+#include "bench/stop_names.h"
+#include "client/scene_conversion.h"
+#include "client/scene_json.h"
+#include "luxbound/solve.h"
+
+namespace luxbound {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Row {
+  int cells = 0;
+  bool hierarchy = true;
+  int64_t polygons = 0, grid_points = 0;
+  double first_answer_s = 0, total_s = 0, worst = 0, median = 0;
+  int64_t links = 0, shaft_tests = 0, peak_bytes = 0;
+  std::string stop;
+};
+
+// One solve, in this process: what the row needs.
+Row measure(int cells, bool hierarchy, double max_seconds, int threads) {
+  Row row;
+  row.cells = cells;
+  row.hierarchy = hierarchy;
+  const v1::Scene proto = bench::furnished_office(cells);
+  auto scene = client::to_engine_scene(proto);
+  if (!scene.ok()) {
+    std::cerr << scene.status() << "\n";
+    std::exit(1);
+  }
+  for (const Surface& s : scene->surfaces) row.polygons += static_cast<int64_t>(s.polygons.size());
+  Targets targets;
+  targets.max_relative_width = 0.1;
+  targets.budget.max_seconds = max_seconds;
+  SolveOptions options;
+  options.threads = threads;
+  options.test_every_occluder = !hierarchy;
+  const auto start = Clock::now();
+  options.on_progress = [&](const Progress&) {
+    if (row.first_answer_s == 0)
+      row.first_answer_s = std::chrono::duration<double>(Clock::now() - start).count();
+  };
+  auto result = solve(*scene, targets, options);
+  row.total_s = std::chrono::duration<double>(Clock::now() - start).count();
+  if (!result.ok()) {
+    std::cerr << result.status() << "\n";
+    std::exit(1);
+  }
+  std::vector<double> relative;
+  for (const GridResult& g : result->grids) {
+    for (const Range& c : g.cells)
+      relative.push_back(c.upper > 0 ? c.width() / c.upper : (c.width() > 0 ? 1 : 0));
+  }
+  std::sort(relative.begin(), relative.end());
+  row.grid_points = static_cast<int64_t>(relative.size());
+  if (!relative.empty()) {
+    row.worst = relative.back();
+    row.median = relative[relative.size() / 2];
+  }
+  row.links = result->stats.links;
+  row.shaft_tests = result->stats.shaft_tests;
+  row.peak_bytes = result->stats.peak_memory_bytes;
+  row.stop = bench::stop_name(result->stats.stop_reason);
+  return row;
+}
+
+// measure() in a child process (its own peak memory), the row back through a pipe.
+Row measure_in_child(int cells, bool hierarchy, double max_seconds, int threads) {
+  int fd[2];
+  if (pipe(fd) != 0) std::exit(1);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fd[0]);
+    const Row r = measure(cells, hierarchy, max_seconds, threads);
+    std::ostringstream out;
+    out.precision(17);
+    out << r.polygons << ' ' << r.grid_points << ' ' << r.first_answer_s << ' ' << r.total_s << ' '
+        << r.worst << ' ' << r.median << ' ' << r.links << ' ' << r.shaft_tests << ' '
+        << r.peak_bytes << ' ' << r.stop << '\n';
+    const std::string s = out.str();
+    if (write(fd[1], s.data(), s.size()) != static_cast<ssize_t>(s.size())) _exit(1);
+    _exit(0);
+  }
+  close(fd[1]);
+  std::string text;
+  char buf[512];
+  for (ssize_t n; (n = read(fd[0], buf, sizeof buf)) > 0;) text.append(buf, n);
+  close(fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  Row r;
+  r.cells = cells;
+  r.hierarchy = hierarchy;
+  std::istringstream in(text);
+  in >> r.polygons >> r.grid_points >> r.first_answer_s >> r.total_s >> r.worst >> r.median >>
+      r.links >> r.shaft_tests >> r.peak_bytes;
+  std::getline(in >> std::ws, r.stop);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || text.empty()) r.stop = "failed";
+  return r;
+}
+
+std::vector<int> parse_sizes(const std::string& s) {
+  std::vector<int> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');) out.push_back(std::atoi(item.c_str()));
+  return out;
+}
+
+int run(int argc, char** argv) {
+  std::vector<int> sizes{1, 2, 4, 6};
+  double max_seconds = 60;
+  int threads = 2, compare_up_to = 0;
+  std::string out_dir = "bench/results";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::cerr << a << " needs a value\n";
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--sizes") {
+      sizes = parse_sizes(next());
+    } else if (a == "--max-seconds") {
+      max_seconds = std::atof(next().c_str());
+    } else if (a == "--threads") {
+      threads = std::atoi(next().c_str());
+    } else if (a == "--compare-up-to") {
+      compare_up_to = std::atoi(next().c_str());
+    } else if (a == "--out") {
+      out_dir = next();
+    } else if (a == "--write-scene") {
+      const int k = std::atoi(next().c_str());
+      const std::string file = next();
+      std::ofstream out(file);
+      out << client::scene_to_json(bench::furnished_office(k)) << "\n";
+      return out ? 0 : 1;
+    } else {
+      std::cerr << "usage: luxbound-bench-scaling [--sizes K,K,...] [--max-seconds S] "
+                   "[--threads N] [--compare-up-to K] [--out DIR] [--write-scene K FILE]\n";
+      return 2;
+    }
+  }
+  std::vector<Row> rows;
+  for (int k : sizes) {
+    for (bool hierarchy : {true, false}) {
+      if (!hierarchy && k > compare_up_to) continue;
+      const Row r = measure_in_child(k, hierarchy, max_seconds, threads);
+      std::fprintf(stderr, "%dx%d %s: %lld polygons, first answer %.2f s, worst %.1f%%, %s\n", k, k,
+                   hierarchy ? "bvh" : "every occluder", static_cast<long long>(r.polygons),
+                   r.first_answer_s, 100 * r.worst, r.stop.c_str());
+      rows.push_back(r);
+    }
+  }
+  std::ostringstream md;
+  md << "| cells | polygons | grid points | occluders | first answer s | end s | worst | median "
+        "| links | shaft tests | peak MiB | stop |\n|---:|---:|---:|---|---:|---:|---:|---:|---:"
+        "|---:|---:|---|\n";
+  char line[512];
+  for (const Row& r : rows) {
+    std::snprintf(line, sizeof line,
+                  "| %dx%d | %lld | %lld | %s | %.2f | %.1f | %.1f%% | %.1f%% | %lld | %lld | %lld "
+                  "| %s |\n",
+                  r.cells, r.cells, static_cast<long long>(r.polygons),
+                  static_cast<long long>(r.grid_points), r.hierarchy ? "BVH" : "every one",
+                  r.first_answer_s, r.total_s, 100 * r.worst, 100 * r.median,
+                  static_cast<long long>(r.links), static_cast<long long>(r.shaft_tests),
+                  static_cast<long long>(r.peak_bytes >> 20), r.stop.c_str());
+    md << line;
+  }
+  std::cout << md.str();
+  std::ofstream(out_dir + "/scaling.md") << md.str();
+  return 0;
+}
+
+}  // namespace
+}  // namespace luxbound
+
+int main(int argc, char** argv) { return luxbound::run(argc, argv); }
