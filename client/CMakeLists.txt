@@ -10,6 +10,7 @@ add_library(luxbound_client_core STATIC
   result_from_proto.cpp
   demo_scene.cpp
   text_file.cpp
+  text_escape.cpp
 )
 # Headers are included as "client/<name>.h".
 target_include_directories(luxbound_client_core PUBLIC ${PROJECT_SOURCE_DIR})
@@ -20,7 +21,7 @@ target_link_libraries(luxbound_client_core
 # OBJ+MTL import (`luxbound import`), kept apart so that only the CLI links tinyobjloader.
 # The _double build of the reader: coordinates are read as doubles, as the scene holds them.
 find_package(tinyobjloader CONFIG REQUIRED)
-add_library(luxbound_obj_import STATIC obj_import.cpp)
+add_library(luxbound_obj_import STATIC obj_import.cpp obj_text_check.cpp)
 target_link_libraries(luxbound_obj_import
   PUBLIC luxbound_client_core luxbound_engine luxbound_proto absl::status absl::statusor
   PRIVATE tinyobjloader::tinyobjloader_double absl::strings luxbound_flags)

@@ -22,8 +22,10 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
 #include "client/field_violation.h"
+#include "client/obj_text_check.h"
 #include "client/scene_limits.h"
 #include "client/scene_validation.h"
+#include "client/text_escape.h"
 #include "luxbound/polygon.h"
 #include "tiny_obj_loader.h"
 
@@ -167,33 +169,6 @@ absl::StatusOr<std::string> read_text_file(const std::filesystem::path& path) {
   return text;
 }
 
-// Bytes of the valid UTF-8 sequence at s[i] (no overlong forms, no surrogates), else 0.
-size_t utf8_sequence_length(std::string_view s, size_t i) {
-  const auto byte = [&](size_t k) { return static_cast<unsigned char>(s[k]); };
-  const unsigned char c = byte(i);
-  if (c < 0x80) return 1;
-  size_t length = 0;
-  unsigned char lo = 0x80, hi = 0xBF;  // range of the second byte
-  if (c >= 0xC2 && c <= 0xDF) {
-    length = 2;
-  } else if (c >= 0xE0 && c <= 0xEF) {
-    length = 3;
-    if (c == 0xE0) lo = 0xA0;
-    if (c == 0xED) hi = 0x9F;
-  } else if (c >= 0xF0 && c <= 0xF4) {
-    length = 4;
-    if (c == 0xF0) lo = 0x90;
-    if (c == 0xF4) hi = 0x8F;
-  } else {
-    return 0;
-  }
-  if (i + length > s.size() || byte(i + 1) < lo || byte(i + 1) > hi) return 0;
-  for (size_t k = 2; k < length; ++k) {
-    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
-  }
-  return length;
-}
-
 // `raw` made fit for an id: trimmed, invalid UTF-8 and control characters as '_', at most
 // `max_chars` code points.
 std::string clean_name(std::string_view raw, int64_t max_chars = kMaxIdLength) {
@@ -242,11 +217,51 @@ void add_reader_messages(const std::string& text, std::vector<std::string>& warn
   for (const absl::string_view line : absl::StrSplit(text, '\n')) {
     const absl::string_view trimmed = absl::StripAsciiWhitespace(line);
     if (std::none_of(trimmed.begin(), trimmed.end(), absl::ascii_isalnum)) continue;
+    if (trimmed == "Degenerated face found") continue;  // check_obj_text names each line
     if (seen.insert(std::string(trimmed)).second) {
       warnings.push_back(absl::StrCat("OBJ reader: ", trimmed));
     }
   }
 }
+
+// Reads the MTL files that `mtllib` names for the OBJ reader, after checking that each lies
+// in the OBJ file's folder and that its text passes check_mtl_text. The first problem stops
+// the reading and is kept in error(), its message starting with the path of the file at fault.
+class CheckedMtlReader final : public tinyobj::MaterialReader {
+ public:
+  CheckedMtlReader(std::filesystem::path dir, std::string obj_path)
+      : dir_(std::move(dir)), obj_path_(std::move(obj_path)) {}
+
+  bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
+                  std::map<std::string, int>* material_map, std::string* warn,
+                  std::string* err) override {
+    if (!error_.ok()) return false;
+    if (absl::Status s = check_mtl_name(name); !s.ok()) {
+      error_ = absl::InvalidArgumentError(absl::StrCat(obj_path_, ": ", s.message()));
+      return false;
+    }
+    const std::filesystem::path file = dir_ / name;
+    const absl::StatusOr<std::string> text = read_text_file(file);
+    if (!text.ok()) {
+      absl::StrAppend(warn, text.status().message(), "\n");
+      return false;
+    }
+    if (absl::Status s = check_mtl_text(*text, file.string()); !s.ok()) {
+      error_ = s;
+      return false;
+    }
+    std::istringstream stream(*text);
+    tinyobj::LoadMtl(material_map, materials, &stream, warn, err);
+    return true;
+  }
+
+  const absl::Status& error() const { return error_; }
+
+ private:
+  const std::filesystem::path dir_;
+  const std::string obj_path_;
+  absl::Status error_;
+};
 
 // The faces of one future surface.
 struct Draft {
@@ -269,6 +284,10 @@ class Importer {
   absl::StatusOr<ObjImport> run() {
     absl::StatusOr<std::string> text = read_text_file(path_);
     if (!text.ok()) return text.status();
+    absl::StatusOr<ObjTextCheck> check = check_obj_text(*text, path_);
+    if (!check.ok()) return check.status();
+    result_.warnings = std::move(check->warnings);
+    result_.stats.short_faces = check->short_faces;
     if (absl::Status s = load(*text); !s.ok()) return s;
     if (absl::Status s = collect_faces(); !s.ok()) return s;
     if (result_.stats.polygons == 0) {
@@ -294,12 +313,13 @@ class Importer {
   absl::Status load(const std::string& text) {
     std::istringstream stream(text);
     // MTL files are looked up beside the OBJ file, as other tools do.
-    std::string dir = std::filesystem::path(path_).parent_path().string();
-    tinyobj::MaterialFileReader mtl_reader(dir.empty() ? "." : dir);
+    const std::filesystem::path dir = std::filesystem::path(path_).parent_path();
+    CheckedMtlReader mtl_reader(dir.empty() ? "." : dir, path_);
     std::string warn, err;
     const bool ok = tinyobj::LoadObj(&attrib_, &shapes_, &materials_, &warn, &err, &stream,
                                      &mtl_reader, /*triangulate=*/false,
                                      /*default_vcols_fallback=*/false);
+    if (!mtl_reader.error().ok()) return mtl_reader.error();
     if (!ok) {
       const absl::string_view message = absl::StripAsciiWhitespace(err);
       return invalid(message.empty() ? "cannot be read as OBJ" : message);

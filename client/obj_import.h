@@ -33,6 +33,7 @@ struct ObjImportStats {
   int faces_read = 0;          // OBJ faces with 3 or more vertices
   int faces_triangulated = 0;  // faces that were not planar and convex, cut into triangles
   int faces_skipped = 0;       // degenerate faces, each named in a warning
+  int short_faces = 0;         // faces of 1 or 2 vertices, skipped, each line in a warning
   int polygons = 0;            // polygons in the scene
   int emitting_surfaces = 0;   // surfaces with exitance > 0
 };
@@ -45,7 +46,8 @@ struct ObjImport {
   ObjImportStats stats;
 };
 
-// Reads an OBJ file and the MTL files it names (`mtllib`, looked up beside the OBJ file).
+// Reads an OBJ file and the MTL files it names (`mtllib`, looked up beside the OBJ file;
+// a name outside the OBJ file's folder is an error).
 //
 // Surfaces: one per object or group name (faces of repeated `g` lines with the same name are
 // merged), split by material when a name uses several: "name/material" ("name/default" for
@@ -59,9 +61,12 @@ struct ObjImport {
 // the front of a face is the side from which its vertices wind counter-clockwise, as in OBJ.
 //
 // Errors, each message starting with the path: a file that cannot be read has the status of
-// its errno (NOT_FOUND, ...); INVALID_ARGUMENT for what the OBJ reader rejects, a face index
-// out of range, a non-finite coordinate or one beyond 1e9 m, non-finite Kd or Ke, no face that
-// could be imported, or a scene over the limits of client/scene_limits.h.
+// its errno (NOT_FOUND, ...); INVALID_ARGUMENT for what the OBJ reader rejects, what
+// check_obj_text and check_mtl_text reject (a vertex line without 3 finite numbers, a face
+// reference out of range, a Kd or Ke line without 3 finite numbers: "{path}: line {n}: ..."),
+// an `mtllib` outside the OBJ file's folder, a coordinate beyond 1e9 m, no face that could be
+// imported, or a scene over the limits of client/scene_limits.h. Faces of 1 or 2 vertices are
+// skipped with a warning naming their line.
 absl::StatusOr<ObjImport> import_obj_file(const std::filesystem::path& path,
                                           const ObjImportOptions& options = {});
 

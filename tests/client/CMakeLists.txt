@@ -17,6 +17,7 @@ luxbound_client_test(scene_conversion_test scene_conversion_test.cpp)
 luxbound_client_test(result_conversion_test result_conversion_test.cpp)
 luxbound_client_test(result_from_proto_test result_from_proto_test.cpp)
 luxbound_client_test(demo_scene_test demo_scene_test.cpp)
+luxbound_client_test(text_escape_test text_escape_test.cpp)
 luxbound_client_test(range_format_test range_format_test.cpp luxbound_cli)
 luxbound_client_test(office_verdict_test office_verdict_test.cpp luxbound_cli)
 

@@ -371,7 +371,7 @@ TEST(ImportObjFile, ErrorsNameTheFileAndTheProblem) {
   EXPECT_THAT(zero.message(), HasSubstr("line 4"));
 
   EXPECT_THAT(error("range.obj").message(),
-              HasSubstr("face \"f 1 2 9\" refers to vertex 9, but the file has 3 vertices"));
+              HasSubstr("line 4: \"f 1 2 9\": refers to vertex 9, but the file has 3 vertices"));
   EXPECT_THAT(error("vertices.obj").message(), HasSubstr("no faces to import"));
   EXPECT_THAT(error("flat.obj").message(), HasSubstr("all 1 faces are degenerate"));
   ObjImportOptions huge;
@@ -394,6 +394,113 @@ TEST(ImportObjFile, TheExampleOfficeBox) {
   EXPECT_EQ(find_surface(scene, "panels")->exitance_lm_per_m2(), 10000);
   EXPECT_EQ(imported->stats.faces_triangulated, 1);
   EXPECT_THAT(validate_scene(scene), IsEmpty());
+}
+
+// Numbers that the OBJ reader would silently read as 0 (or keep as NaN or Infinity): each is
+// an error naming the file, the line and the token.
+TEST(ImportObjFile, BadVertexNumbersAreErrorsNamingTheLine) {
+  const std::string tail = "v 1 0 0\nv 1 1 0\nf 1 2 3\n";
+  const fs::path dir =
+      write_files({{"nan.obj", "# a comment\nv nan 0 0\n" + tail},
+                   {"inf.obj", "v 0 inf 0\n" + tail},
+                   {"abc.obj", "v 0 0 abc\n" + tail},
+                   {"short.obj", "v 0 0\n" + tail},
+                   {"suffix.obj", "v 0 0 1.5x\n" + tail},
+                   {"crlf.obj", "v 0 0 0\r\nv 1 0 0\r\nv 1 1 -inf\r\nf 1 2 3\r\n"}});
+  const auto message = [&](const std::string& name) {
+    const absl::Status status = import_obj_file(dir / name).status();
+    EXPECT_EQ(status.code(), absl::StatusCode::kInvalidArgument) << name;
+    return std::string(status.message());
+  };
+  EXPECT_EQ(message("nan.obj"), (dir / "nan.obj").string() +
+                                    ": line 2: \"v nan 0 0\": number 1 (\"nan\") is not a finite "
+                                    "number");
+  EXPECT_THAT(message("inf.obj"), HasSubstr("inf.obj: line 1: \"v 0 inf 0\": number 2 (\"inf\")"));
+  EXPECT_THAT(message("abc.obj"), HasSubstr("line 1: \"v 0 0 abc\": number 3 (\"abc\") is not"));
+  EXPECT_THAT(message("short.obj"),
+              HasSubstr("line 1: \"v 0 0\": a vertex needs 3 coordinates (x y z), this one has 2"));
+  EXPECT_THAT(message("suffix.obj"), HasSubstr("(\"1.5x\") is not a finite number"));
+  EXPECT_THAT(message("crlf.obj"), HasSubstr("line 3: \"v 1 1 -inf\": number 3"));
+}
+
+TEST(ImportObjFile, AcceptsSignedExponentAndTinyNumbers) {
+  const fs::path dir = write_files(
+      {{"ok.obj", "v +0 -0.0 0e0\nv 1E0 .0 1e-400\nv 1. +1 0 # trailing comment\nf 1 2 3\n"}});
+  const absl::StatusOr<ObjImport> imported = import_obj_file(dir / "ok.obj");
+  ASSERT_TRUE(imported.ok()) << imported.status();
+  EXPECT_EQ(imported->scene.surfaces(0).polygons(0).vertices(2).y(), 1);
+}
+
+TEST(ImportObjFile, BadMaterialNumbersAreErrorsNamingTheMtlLine) {
+  const std::string obj = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nusemtl a\nf 1 2 3\n";
+  const fs::path kd = write_files({{"a.obj", obj}, {"m.mtl", "newmtl a\nKd nan 0.5 0.5\n"}});
+  const absl::Status kd_error = import_obj_file(kd / "a.obj").status();
+  EXPECT_EQ(kd_error.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(kd_error.message(), (kd / "m.mtl").string() +
+                                    ": line 2: \"Kd nan 0.5 0.5\": number 1 (\"nan\") is not a "
+                                    "finite number");
+}
+
+TEST(ImportObjFile, InfiniteEmissionIsAnErrorNotADarkLuminaire) {
+  const std::string obj = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nusemtl a\nf 1 2 3\n";
+  const fs::path dir =
+      write_files({{"a.obj", obj}, {"m.mtl", "newmtl a\nKd 0.5 0.5 0.5\nKe inf 1 1\n"}});
+  EXPECT_THAT(import_obj_file(dir / "a.obj").status().message(),
+              HasSubstr("m.mtl: line 3: \"Ke inf 1 1\": number 1 (\"inf\") is not a finite"));
+  const fs::path one = write_files({{"a.obj", obj}, {"m.mtl", "newmtl a\nKd 0.8\n"}});
+  EXPECT_THAT(import_obj_file(one / "a.obj").status().message(),
+              HasSubstr("line 2: \"Kd 0.8\": Kd needs 3 numbers (r g b), this one has 1"));
+}
+
+TEST(ImportObjFile, MtllibOutsideTheObjFolderIsRefused) {
+  const std::string geometry = "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n";
+  const fs::path dir = write_files({{"up.obj", "mtllib ../../x.mtl\n" + geometry},
+                                    {"abs.obj", "mtllib /etc/passwd\n" + geometry},
+                                    {"down.obj", "mtllib sub/../m.mtl\n" + geometry},
+                                    {"m.mtl", "newmtl a\nKd 0.5 0.5 0.5\n"}});
+  const absl::Status up = import_obj_file(dir / "up.obj").status();
+  EXPECT_EQ(up.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(up.message(), (dir / "up.obj").string() +
+                              ": mtllib \"../../x.mtl\" is outside the OBJ file's folder: MTL "
+                              "files must be in that folder or below it");
+  EXPECT_THAT(import_obj_file(dir / "abs.obj").status().message(),
+              HasSubstr("mtllib \"/etc/passwd\" is outside"));
+  EXPECT_TRUE(import_obj_file(dir / "down.obj").ok());  // stays inside the folder
+}
+
+TEST(ImportObjFile, HugeFaceIndicesAreShownAsWritten) {
+  const std::string vertices = "v 0 0 0\nv 1 0 0\nv 1 1 0\n";
+  const fs::path dir = write_files({{"big.obj", vertices + "f 1 2 2147483648\n"},
+                                    {"bigger.obj", vertices + "f 1 2 4294967297/1/1\n"},
+                                    {"huge.obj", vertices + "f 1 2 99999999999999999999\n"},
+                                    {"back.obj", vertices + "f -1 -2 -4\n"},
+                                    {"word.obj", vertices + "f 1 2 x\n"}});
+  const auto message = [&](const std::string& name) {
+    return std::string(import_obj_file(dir / name).status().message());
+  };
+  EXPECT_THAT(message("big.obj"),
+              HasSubstr("line 4: \"f 1 2 2147483648\": refers to vertex 2147483648, but the file "
+                        "has 3 vertices"));
+  EXPECT_THAT(message("bigger.obj"), HasSubstr("refers to vertex 4294967297, but"));
+  EXPECT_THAT(message("huge.obj"),
+              HasSubstr("vertex reference \"99999999999999999999\" is out of range"));
+  EXPECT_THAT(message("back.obj"),
+              HasSubstr("refers to vertex -4, but only 3 vertices precede the face"));
+  EXPECT_THAT(message("word.obj"), HasSubstr("vertex reference \"x\" is not an integer"));
+}
+
+// Choice: a face of 1 or 2 vertices is skipped with a warning (as degenerate faces are), not
+// an error, so that the rest of a large model still imports.
+TEST(ImportObjFile, TwoVertexFaceIsSkippedWithAWarningNamingItsLine) {
+  const fs::path dir = write_files({{"two.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2\nf 1 2 3\n"}});
+  const absl::StatusOr<ObjImport> imported = import_obj_file(dir / "two.obj");
+  ASSERT_TRUE(imported.ok()) << imported.status();
+  EXPECT_EQ(imported->stats.short_faces, 1);
+  EXPECT_EQ(imported->stats.polygons, 1);
+  EXPECT_THAT(imported->warnings,
+              testing::Contains("line 4: skipped face \"f 1 2\": 2 vertices, a face needs at "
+                                "least 3"));
+  EXPECT_THAT(imported->warnings, testing::Not(testing::Contains(HasSubstr("Degenerated"))));
 }
 
 }  // namespace
