@@ -37,9 +37,7 @@ class Violations {
   }
 
   std::vector<FieldViolation> take() && {
-    if (omitted_ > 0) {
-      list_.push_back({"", absl::StrCat("and ", omitted_, " more problems not listed")});
-    }
+    if (omitted_ > 0) list_.push_back(omitted_violations(omitted_));
     return std::move(list_);
   }
 
@@ -226,9 +224,15 @@ void check_surface(Violations& out, const std::string& path, const v1::Surface& 
     out.add(path + ".reflectance", absl::StrCat(num(reflectance), " is outside [0, 1)"));
   }
   const double exitance = surface.exitance_lm_per_m2();
-  if (check_finite(out, path + ".exitance_lm_per_m2", exitance) && exitance < 0) {
-    out.add(path + ".exitance_lm_per_m2",
-            absl::StrCat(num(exitance), " is negative, must be >= 0"));
+  if (check_finite(out, path + ".exitance_lm_per_m2", exitance)) {
+    if (exitance < 0) {
+      out.add(path + ".exitance_lm_per_m2",
+              absl::StrCat(num(exitance), " is negative, must be >= 0"));
+    } else if (exitance > kMaxExitance) {
+      out.add(path + ".exitance_lm_per_m2",
+              absl::StrCat(num(exitance), " lm/m^2 is over the limit of ", num(kMaxExitance),
+                           " lm/m^2"));
+    }
   }
   if (!v1::Surface::Role_IsValid(surface.role())) {
     out.add(path + ".role", absl::StrCat(surface.role(), " is not a valid role"));

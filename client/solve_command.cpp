@@ -18,10 +18,15 @@
 namespace luxbound::client {
 namespace {
 
+// Problems printed at most: a screenful, then a count of the rest.
+constexpr size_t kMaxPrintedViolations = 50;
+
 void print_violations(std::string_view header, const std::vector<FieldViolation>& violations,
                       std::ostream& err) {
   err << "luxbound: " << header << "\n";
-  for (const FieldViolation& v : violations) err << "  " << to_string(v) << "\n";
+  for (const FieldViolation& v : capped_violations(violations, kMaxPrintedViolations)) {
+    err << "  " << to_string(v) << "\n";
+  }
 }
 
 }  // namespace

@@ -23,6 +23,7 @@ add_library(luxbound_service STATIC
   sqlite_database.cpp
   sqlite_job_store.cpp
   stored_solution.cpp
+  undecodable_request.cpp
   worker_pool.cpp
 )
 # Headers are included as "server/service/<name>.h".

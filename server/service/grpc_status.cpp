@@ -26,7 +26,8 @@ grpc::Status to_grpc_status(const absl::Status& status) {
 grpc::Status bad_request(std::string_view message,
                          std::span<const client::FieldViolation> violations) {
   google::rpc::BadRequest bad;
-  for (const client::FieldViolation& v : violations) {
+  for (const client::FieldViolation& v :
+       client::capped_violations(violations, kMaxListedViolations, kMaxViolationBytes)) {
     google::rpc::BadRequest::FieldViolation* out = bad.add_field_violations();
     out->set_field(v.field);
     out->set_description(v.description);

@@ -5,6 +5,7 @@
 
 #include <grpcpp/support/status.h>
 
+#include <cstddef>
 #include <span>
 #include <string_view>
 
@@ -16,7 +17,16 @@ namespace luxbound::service {
 // The same code and message; OK stays OK (without details).
 grpc::Status to_grpc_status(const absl::Status& status);
 
-// INVALID_ARGUMENT with `message` and a BadRequest listing `violations` in order.
+// Violations listed in a BadRequest at most, and bytes of their field and description text
+// after the first: gRPC refuses trailers over 8 KiB (its default max metadata size), and a
+// longer list would turn the answer into RESOURCE_EXHAUSTED. With these, the details of 1500
+// problems take 2.5 KiB (3.3 KiB base64-encoded, as measured in tests/service), the worst
+// case about 4 KiB.
+inline constexpr size_t kMaxListedViolations = 100;
+inline constexpr size_t kMaxViolationBytes = 2048;
+
+// INVALID_ARGUMENT with `message` and a BadRequest listing `violations` in order, capped by
+// client::capped_violations at the limits above (the last entry then counts the rest).
 grpc::Status bad_request(std::string_view message,
                          std::span<const client::FieldViolation> violations);
 

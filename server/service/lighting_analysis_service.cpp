@@ -54,8 +54,12 @@ void append_with_prefix(std::string_view prefix, std::vector<FieldViolation> fro
 
 grpc::Status invalid_request(const std::vector<FieldViolation>& violations) {
   std::string message = absl::StrCat("invalid request: ", client::to_string(violations.front()));
-  if (violations.size() > 1) {
-    absl::StrAppend(&message, " (and ", violations.size() - 1, " more in the BadRequest details)");
+  int64_t problems = 0;  // an entry that counts omitted problems stands for that many
+  for (const FieldViolation& v : violations)
+    problems += std::max<int64_t>(client::omitted_count(v), 1);
+  if (problems > 1) {
+    absl::StrAppend(&message, " (and ", problems - 1,
+                    " more problems: see the BadRequest details)");
   }
   return bad_request(message, violations);
 }

@@ -8,11 +8,13 @@
 
 #include <climits>
 #include <utility>
+#include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "server/service/job_id.h"
 #include "server/service/logging.h"
 #include "server/service/service_limits.h"
+#include "server/service/undecodable_request.h"
 #include "spdlog/spdlog.h"
 
 namespace luxbound::service {
@@ -133,6 +135,9 @@ absl::StatusOr<std::unique_ptr<LuxboundServer>> LuxboundServer::start(
   // its connections instead of failing.
   builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
   builder.SetOption(std::make_unique<ReflectionOption>(options.reflection));
+  std::vector<std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface>> interceptors;
+  interceptors.push_back(undecodable_request_interceptor_factory());
+  builder.experimental().SetInterceptorCreators(std::move(interceptors));
   server->server_ = builder.BuildAndStart();
   if (server->server_ == nullptr || server->port_ == 0) {
     server->server_.reset();

@@ -128,6 +128,22 @@ TEST(LuxboundSolve, InvalidSceneNamesEachFieldAndExitsWithTwo) {
   EXPECT_EQ(run.out, "");
 }
 
+TEST(LuxboundSolve, ManyProblemsPrintTheFirstFiftyThenACount) {
+  const std::string scene_path = temp_path("many_problems.json");
+  std::string json = R"({"surfaces": [)";
+  for (int i = 0; i < 300; ++i) {
+    absl::StrAppend(&json, i == 0 ? "" : ",", R"({"id": "s)", i, R"(", "reflectance": 2,
+        "polygons": [{"vertices": [{}, {"x": 1}, {"x": 1, "y": 1}]}]})");
+  }
+  write_file(scene_path, json + "]}");
+  const RunResult run = run_luxbound({"solve", scene_path});
+  std::remove(scene_path.c_str());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.err, HasSubstr("\n  surfaces[49].reflectance: 2 is outside [0, 1)\n"
+                                 "  and 250 more problems not listed\n"));
+  EXPECT_THAT(run.err, Not(HasSubstr("surfaces[50]")));
+}
+
 TEST(LuxboundSolve, MalformedSceneFileIsInvalidInput) {
   const std::string scene_path = temp_path("malformed_scene.json");
   write_file(scene_path, R"({"surfaces": [{"id": "floor", "bogus": 1}]})");

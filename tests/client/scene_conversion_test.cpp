@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "client/scene_json.h"
+#include "client/scene_limits.h"
+#include "luxbound/solve.h"
 
 namespace luxbound::client {
 namespace {
@@ -188,6 +190,45 @@ TEST(ToEngineTargets, InvalidTargetsAreInvalidArgument) {
   EXPECT_EQ(std::string(converted.status().message()),
             "outputs.points[0]: \"missing\" is not the id of a calculation point of the scene");
   EXPECT_THAT(violations, SizeIs(1));
+}
+
+// The exitance limit keeps the guaranteed ranges finite: the Cornell box with its luminaire
+// at the limit solves to finite ranges, and one near DBL_MAX (which overflowed every range to
+// Infinity and was once reported as met) is refused with the field's path.
+TEST(ToEngineScene, ExitanceAtTheLimitGivesFiniteRangesAndAboveIsRefused) {
+  absl::StatusOr<v1::Scene> proto = scene_from_file(kCornell);
+  ASSERT_TRUE(proto.ok()) << proto.status();
+  int emitters = 0;
+  for (v1::Surface& surface : *proto->mutable_surfaces()) {
+    if (surface.exitance_lm_per_m2() > 0) {
+      surface.set_exitance_lm_per_m2(kMaxExitance);
+      ++emitters;
+    }
+  }
+  ASSERT_GT(emitters, 0);
+  const absl::StatusOr<Scene> scene = to_engine_scene(*proto);
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  Targets targets;
+  targets.budget.max_elements = 300;
+  targets.budget.max_seconds = 20;
+  const absl::StatusOr<SolveResult> result = solve(*scene, targets);
+  ASSERT_TRUE(result.ok()) << result.status();
+  ASSERT_THAT(result->points, SizeIs(73));
+  for (const PointResult& p : result->points) {
+    const Range& r = p.illuminance_lux;
+    EXPECT_TRUE(std::isfinite(r.lower) && std::isfinite(r.upper) && std::isfinite(r.estimate))
+        << p.id << ": [" << r.lower << ", " << r.upper << "]";
+  }
+  EXPECT_GT(result->points[0].illuminance_lux.upper, 0);
+
+  for (v1::Surface& surface : *proto->mutable_surfaces()) {
+    if (surface.exitance_lm_per_m2() > 0) surface.set_exitance_lm_per_m2(1.7e308);
+  }
+  std::vector<FieldViolation> violations;
+  EXPECT_FALSE(to_engine_scene(*proto, &violations).ok());
+  ASSERT_THAT(violations, SizeIs(emitters));
+  EXPECT_THAT(violations[0].field, ::testing::EndsWith(".exitance_lm_per_m2"));
+  EXPECT_EQ(violations[0].description, "1.7e+308 lm/m^2 is over the limit of 1e+12 lm/m^2");
 }
 
 }  // namespace

@@ -139,6 +139,35 @@ TEST(ValidateScene, ListsAtMostTheLimitThenCountsTheRest) {
   EXPECT_EQ(to_string(violations.back()), "and 2000 more problems not listed");
 }
 
+TEST(ValidateScene, ExitanceIsBoundedByAPhysicalLimit) {
+  v1::Scene scene = parse(R"({"surfaces": [{"id": "sun", "exitance_lm_per_m2": 1e12,
+      "polygons": [{"vertices": [{}, {"x": 1}, {"x": 1, "y": 1}]}]}]})");
+  EXPECT_THAT(lines(validate_scene(scene)), IsEmpty());
+  scene.mutable_surfaces(0)->set_exitance_lm_per_m2(1.7e308);
+  EXPECT_THAT(lines(validate_scene(scene)),
+              ElementsAre("surfaces[0].exitance_lm_per_m2: 1.7e+308 lm/m^2 is over the limit "
+                          "of 1e+12 lm/m^2"));
+  scene.mutable_surfaces(0)->set_exitance_lm_per_m2(1.0000000000000002e12);
+  EXPECT_THAT(lines(validate_scene(scene)),
+              ElementsAre("surfaces[0].exitance_lm_per_m2: 1000000000000.0002 lm/m^2 is over the "
+                          "limit of 1e+12 lm/m^2"));
+}
+
+// The engine's polygon messages: a value just over the limit is printed with the digits that
+// show it is over; a bow tie is self-intersecting, not collinear.
+TEST(ValidateScene, PolygonMessagesSayPreciselyWhatIsWrong) {
+  const v1::Scene scene = parse(R"({"surfaces": [{"id": "a", "polygons": [
+      {"vertices": [{}, {"x": 1.0000001e9}, {"x": 1, "y": 1}]},
+      {"vertices": [{}, {"x": 1, "y": 1}, {"x": 1}, {"y": 1}]},
+      {"vertices": [{}, {"x": 1}, {"x": 2}, {"x": 3}]}]}]})");
+  EXPECT_THAT(lines(validate_scene(scene)),
+              ElementsAre("surfaces[0].polygons[0]: vertex 1 has a coordinate of magnitude "
+                          "1000000100 m, over the limit of 1e+09 m",
+                          "surfaces[0].polygons[1]: has zero area because its outline crosses "
+                          "itself (self-intersecting), not a convex polygon",
+                          "surfaces[0].polygons[2]: has zero area (its vertices are collinear)"));
+}
+
 TEST(ValidateTargets, DefaultTargetsAreValid) {
   EXPECT_THAT(lines(validate_targets(v1::Targets{}, v1::Scene{})), IsEmpty());
 }

@@ -6,12 +6,15 @@
 #include <google/protobuf/util/message_differencer.h>
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <future>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "absl/strings/str_cat.h"
 #include "client/scene_json.h"
+#include "server/service/grpc_status.h"
 #include "server/service/job_id.h"
 #include "server/service/logging.h"
 #include "server/service/luxbound_server.h"
@@ -167,6 +170,89 @@ TEST_F(LightingAnalysisServiceTest, AnInvalidSceneGetsOneFieldViolationPerProble
   luxbound::v1::ListJobsResponse listed;
   ASSERT_TRUE(list({}, &listed).ok());
   EXPECT_EQ(listed.jobs_size(), 0) << "an invalid submission must not be stored";
+}
+
+// 1500 problems once made the BadRequest details exceed gRPC's 8 KiB metadata limit, and the
+// client got RESOURCE_EXHAUSTED instead of any of them. Now the first are listed and the last
+// entry counts the rest, within a few KiB.
+TEST_F(LightingAnalysisServiceTest, ManyProblemsAreListedUpToACapAndCounted) {
+  luxbound::v1::Scene scene = testing::tiny_scene();
+  constexpr int kProblems = 1500;
+  for (int i = 0; i < kProblems; ++i) {
+    luxbound::v1::Surface* s = scene.add_surfaces();
+    *s = scene.surfaces(0);
+    s->set_id(absl::StrCat("bad", i));
+    s->set_reflectance(1.5);
+  }
+  Job job;
+  const grpc::Status status = submit(*stub_, scene, testing::loose_targets(), &job);
+  ASSERT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << status.error_message();
+  EXPECT_THAT(
+      status.error_message(),
+      HasSubstr("scene.surfaces[2].reflectance: 1.5 is outside [0, 1) (and 1499 more problems"));
+  const google::rpc::BadRequest bad = bad_request_of(status);
+  ASSERT_GE(bad.field_violations_size(), 11);
+  ASSERT_LE(bad.field_violations_size(), static_cast<int>(kMaxListedViolations) + 1);
+  const int listed = bad.field_violations_size() - 1;
+  for (int i = 0; i < listed; ++i) {
+    EXPECT_EQ(bad.field_violations(i).field(),
+              absl::StrCat("scene.surfaces[", i + 2, "].reflectance"));
+  }
+  EXPECT_EQ(bad.field_violations(listed).field(), "");
+  EXPECT_EQ(bad.field_violations(listed).description(),
+            absl::StrCat("and ", kProblems - listed, " more problems not listed"));
+  // Measured: the trailer carries the details base64-encoded (4/3 of the bytes).
+  const size_t encoded = (status.error_details().size() + 2) / 3 * 4;
+  EXPECT_LT(encoded + status.error_message().size(), 4096u)
+      << status.error_details().size() << " bytes of details";
+  std::printf("%d violations listed: details %zu bytes, %zu base64-encoded\n", listed,
+              status.error_details().size(), encoded);
+}
+
+// Bytes that do not decode as the request message are the client's fault. gRPC's sync server
+// answers them INTERNAL with an empty message before any handler runs; the interceptor of
+// server/service/undecodable_request.h turns that into INVALID_ARGUMENT.
+TEST_F(LightingAnalysisServiceTest, UndecodableRequestsAreInvalidArgument) {
+  luxbound::v1::SubmitJobRequest request;
+  *request.mutable_scene() = testing::tiny_scene();
+  request.mutable_scene()->set_name("NAME");
+  *request.mutable_targets() = testing::loose_targets();
+  const std::string valid = request.SerializeAsString();
+  std::string bad_utf8 = valid;
+  bad_utf8.replace(bad_utf8.find("NAME"), 4, "\xff\xfe\xc0\x80");
+  const std::string submit = "/luxbound.v1.LightingAnalysis/SubmitJob";
+  luxbound::v1::GetJobRequest get;
+  get.set_name("jobs/QQQQ");
+  std::string get_bad_utf8 = get.SerializeAsString();
+  get_bad_utf8.replace(get_bad_utf8.find("QQQQ"), 4, "\xed\xa0\x80\xff");
+  const struct {
+    std::string method, bytes, what;
+  } cases[] = {
+      {submit, bad_utf8, "invalid UTF-8 in scene.name"},
+      {submit, valid.substr(0, valid.size() / 2), "truncated"},
+      {submit, std::string("\xff\xff\xff\xff\xff\xff\xff\xff\xff\xff\x01", 11), "random bytes"},
+      {"/luxbound.v1.LightingAnalysis/GetJob", get_bad_utf8, "invalid UTF-8 in name"},
+      {"/luxbound.v1.LightingAnalysis/WatchJob", "\x0a\x05jobs", "truncated, streaming"},
+  };
+  for (const auto& c : cases) {
+    std::string response;
+    const grpc::Status status = testing::raw_unary(channel_, c.method, c.bytes, &response);
+    EXPECT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << c.what;
+    EXPECT_THAT(status.error_message(),
+                HasSubstr(absl::StrCat("the request is not a valid ", c.method, " request")))
+        << c.what;
+  }
+  // The same bytes, valid, still work, and a handler's own errors pass unchanged.
+  std::string response;
+  EXPECT_TRUE(testing::raw_unary(channel_, submit, valid, &response).ok());
+  get.set_name("jobs/0123456789abcdef");
+  EXPECT_EQ(testing::raw_unary(channel_, "/luxbound.v1.LightingAnalysis/GetJob",
+                               get.SerializeAsString(), &response)
+                .error_code(),
+            grpc::StatusCode::NOT_FOUND);
+  luxbound::v1::ListJobsResponse listed;
+  ASSERT_TRUE(list({}, &listed).ok());
+  EXPECT_EQ(listed.jobs_size(), 1) << "only the valid submission is stored";
 }
 
 TEST_F(LightingAnalysisServiceTest, ASubmissionWithoutASceneIsInvalid) {

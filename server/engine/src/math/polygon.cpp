@@ -1,7 +1,9 @@
 #include "luxbound/polygon.h"
 
+#include <charconv>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
@@ -11,6 +13,25 @@ namespace {
 
 absl::Status invalid(std::string_view what, std::string_view msg) {
   return absl::InvalidArgumentError(std::string(what) + ": " + std::string(msg));
+}
+
+// Shortest round-trip form: a value just over a limit does not print as the limit.
+std::string shortest(double x) {
+  char text[32];
+  return std::string(text, std::to_chars(text, text + sizeof text, x).ptr);
+}
+
+// Whether every vertex lies on the line through v[0] and the vertex farthest from it, within
+// `tolerance` (twice a triangle's area); else a zero signed area means a crossed outline.
+bool collinear(std::span<const Vec3> v, double tolerance) {
+  Vec3 far = v[0];
+  for (const Vec3& p : v) {
+    if (norm(p - v[0]) > norm(far - v[0])) far = p;
+  }
+  for (const Vec3& p : v) {
+    if (norm(cross(far - v[0], p - v[0])) > tolerance) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -36,9 +57,9 @@ absl::StatusOr<ConvexPolygon> make_convex_polygon(std::span<const Vec3> v, std::
   for (int i = 0; i < m; ++i) {
     if (!is_finite(v[i])) return invalid(what, absl::StrCat("vertex ", i, " is not finite"));
     if (max_abs(v[i]) > kMaxCoordinate) {
-      return invalid(what, absl::StrFormat("vertex %d has a coordinate of magnitude %.3g m, over "
-                                           "the limit of %.0e m",
-                                           i, max_abs(v[i]), kMaxCoordinate));
+      return invalid(what, absl::StrCat("vertex ", i, " has a coordinate of magnitude ",
+                                        shortest(max_abs(v[i])), " m, over the limit of ",
+                                        shortest(kMaxCoordinate), " m"));
     }
   }
   double diameter = 0;
@@ -55,6 +76,12 @@ absl::StatusOr<ConvexPolygon> make_convex_polygon(std::span<const Vec3> v, std::
   const Vec3 nn = newell_normal(v);
   const double twice_area = norm(nn);
   if (!(twice_area > 2 * kMinArea * diameter * diameter)) {
+    // Far above rounding noise: only a real crossing, such as a bow tie, is called one.
+    if (!collinear(v, 1e-9 * diameter * diameter)) {
+      return invalid(what,
+                     "has zero area because its outline crosses itself (self-intersecting), "
+                     "not a convex polygon");
+    }
     return invalid(what, "has zero area (its vertices are collinear)");
   }
   const Vec3 n = nn / twice_area;

@@ -1033,6 +1033,8 @@ absl::StatusOr<SolveResult> solve(const Scene& scene, const Targets& targets,
 }
 
 bool meets_targets(const Range& range, const Targets& targets) {
+  // An overflowed (infinite) or NaN bound guarantees nothing: never a met target.
+  if (!std::isfinite(range.lower) || !std::isfinite(range.upper)) return false;
   const double w = range.width();
   if (targets.max_width_lux && w > *targets.max_width_lux) return false;
   const double relative = targets.max_relative_width ? *targets.max_relative_width
