@@ -4,6 +4,7 @@
 add_library(luxbound_client_core STATIC
   field_violation.cpp
   scene_json.cpp
+  json_shape.cpp
   scene_validation.cpp
   scene_conversion.cpp
   result_conversion.cpp
@@ -16,7 +17,7 @@ add_library(luxbound_client_core STATIC
 target_include_directories(luxbound_client_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(luxbound_client_core
   PUBLIC luxbound_engine luxbound_proto absl::status absl::statusor absl::strings
-  PRIVATE luxbound_flags)
+  PRIVATE nlohmann_json::nlohmann_json luxbound_flags)
 
 # OBJ+MTL import (`luxbound import`), kept apart so that only the CLI links tinyobjloader.
 # The _double build of the reader: coordinates are read as doubles, as the scene holds them.

@@ -5,12 +5,15 @@
 #include <memory>
 
 #include "absl/strings/str_cat.h"
+#include "client/json_shape.h"
 #include "google/protobuf/util/json_util.h"
 
 namespace luxbound::client {
 namespace {
 
 namespace pbutil = google::protobuf::util;
+
+constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
 
 struct FileCloser {
   void operator()(std::FILE* f) const { std::fclose(f); }
@@ -30,12 +33,21 @@ std::string message_to_json(const google::protobuf::Message& message) {
 }  // namespace
 
 absl::StatusOr<v1::Scene> scene_from_json(std::string_view json) {
+  // Editors on Windows start UTF-8 files with a byte-order mark, which JSON parsers may skip
+  // (RFC 8259, section 8.1) and protobuf's does not.
+  if (json.starts_with(kUtf8ByteOrderMark)) json.remove_prefix(kUtf8ByteOrderMark.size());
   v1::Scene scene;
   pbutil::JsonParseOptions options;
   options.ignore_unknown_fields = false;
   const pbutil::Status status = pbutil::JsonStringToMessage(
       google::protobuf::StringPiece(json.data(), json.size()), &scene, options);
-  if (!status.ok()) return absl::InvalidArgumentError(status.message().ToString());
+  if (!status.ok()) {
+    // protobuf misplaces a value of the wrong kind (see json_shape.h): name the right field.
+    if (auto problem = json_shape_problem(json, *v1::Scene::descriptor())) {
+      return absl::InvalidArgumentError(*problem);
+    }
+    return absl::InvalidArgumentError(status.message().ToString());
+  }
   return scene;
 }
 

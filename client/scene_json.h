@@ -14,7 +14,8 @@ namespace luxbound::client {
 
 // Parses a scene. Malformed JSON, unknown fields and wrongly typed values are
 // INVALID_ARGUMENT with the parser's message, which names the field, e.g.
-// "(surfaces[0]) bogus: Cannot find field.". Does not validate (see validate_scene).
+// "(surfaces[0]) bogus: Cannot find field.". A leading UTF-8 byte-order mark is skipped.
+// Does not validate (see validate_scene).
 absl::StatusOr<luxbound::v1::Scene> scene_from_json(std::string_view json);
 
 // Reads and parses a scene file. A file that cannot be read gives the status of its errno

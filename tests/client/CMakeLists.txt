@@ -12,6 +12,7 @@ function(luxbound_client_test name src)
 endfunction()
 
 luxbound_client_test(scene_json_test scene_json_test.cpp)
+luxbound_client_test(json_shape_test json_shape_test.cpp)
 luxbound_client_test(scene_validation_test scene_validation_test.cpp)
 luxbound_client_test(scene_conversion_test scene_conversion_test.cpp)
 luxbound_client_test(result_conversion_test result_conversion_test.cpp)

@@ -6,6 +6,7 @@
 #include <google/protobuf/util/message_differencer.h>
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <string>
 
@@ -85,6 +86,38 @@ TEST(SceneFromJson, MalformedJsonAndWrongTypesAreInvalidArgument) {
   EXPECT_THAT(std::string(negative.status().message()), HasSubstr("grids[0].count_u"));
   EXPECT_EQ(scene_from_json(R"({"surfaces": [{"role": "ROLE_LAMP"}]})").status().code(),
             absl::StatusCode::kInvalidArgument);
+}
+
+TEST(SceneFromJson, AUtf8ByteOrderMarkIsSkipped) {
+  const absl::StatusOr<v1::Scene> scene = scene_from_json("\xEF\xBB\xBF{\"name\": \"bom\"}");
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  EXPECT_EQ(scene->name(), "bom");
+  // Only one, and only at the start.
+  EXPECT_FALSE(scene_from_json("\xEF\xBB\xBF\xEF\xBB\xBF{}").ok());
+  EXPECT_FALSE(scene_from_json("{\"name\": \"x\"}\xEF\xBB\xBF").ok());
+}
+
+TEST(SceneFromFile, AFileStartingWithAByteOrderMarkIsRead) {
+  const std::string path = ::testing::TempDir() + "scene_json_test_bom.json";
+  std::ofstream(path, std::ios::binary) << "\xEF\xBB\xBF{\"name\": \"bom\"}\n";
+  const absl::StatusOr<v1::Scene> scene = scene_from_file(path);
+  std::remove(path.c_str());
+  ASSERT_TRUE(scene.ok()) << scene.status();
+  EXPECT_EQ(scene->name(), "bom");
+}
+
+// protobuf's parser counts the elements of a nested array in the outer array's index: an
+// array at vertices[0] with 3 numbers was reported at vertices[2].
+TEST(SceneFromJson, AnArrayInPlaceOfAVertexIsReportedAtItsIndex) {
+  const absl::StatusOr<v1::Scene> first = scene_from_json(
+      R"({"surfaces": [{"polygons": [{"vertices": [[0, 0, 0], {"x": 1}, {"y": 1}]}]}]})");
+  EXPECT_EQ(first.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(first.status().message()),
+              HasSubstr("surfaces[0].polygons[0].vertices[0]"));
+  const absl::StatusOr<v1::Scene> second = scene_from_json(
+      R"({"surfaces": [{"polygons": [{"vertices": [{}, [1, 0, 0, 5], {"y": 1}]}]}]})");
+  EXPECT_THAT(std::string(second.status().message()),
+              HasSubstr("surfaces[0].polygons[0].vertices[1]"));
 }
 
 v1::Range range(double lower, double upper, double estimate) {
