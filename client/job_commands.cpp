@@ -5,6 +5,7 @@
 #include "absl/time/time.h"
 #include "client/exit_codes.h"
 #include "client/job_format.h"
+#include "client/text_escape.h"
 #include "luxbound/v1/service.grpc.pb.h"
 
 namespace luxbound::client {
@@ -88,7 +89,9 @@ int run_cancel_command(const JobCommandOptions& options, std::ostream& out, std:
   if (grpc::Status s = stub->CancelJob(&context, request, &job); !s.ok()) {
     return connection.report(s, "cancel " + options.job, err);
   }
-  out << (is_terminal(job.state()) ? outcome_line(job) : job.name() + " " + progress_line(job))
+  out << (is_terminal(job.state())
+              ? outcome_line(job)
+              : escape_control_characters(job.name()) + " " + progress_line(job))
       << "\n";
   return kExitOk;
 }
@@ -126,8 +129,11 @@ int run_list_command(const ListCommandOptions& options, std::ostream& out, std::
     for (const v1::Job& job : page.jobs()) {
       std::string state = state_name(job.state());
       if (job.cancel_requested() && !is_terminal(job.state())) state += "*";
-      out << absl::StrFormat("%-22s %-10s %-20s %-20s %s\n", job.name(), state, created(job),
-                             progress_cell(job), job.scene_name());
+      // Scene names are the submitters' free text: no newline or escape sequence reaches
+      // the terminal as such.
+      out << absl::StrFormat("%-22s %-10s %-20s %-20s %s\n", escape_control_characters(job.name()),
+                             state, created(job), progress_cell(job),
+                             escape_control_characters(job.scene_name()));
     }
     if (page.next_page_token().empty()) break;
     if (!options.all) {

@@ -15,6 +15,7 @@
 #include "client/demo_scene.h"
 #include "client/office_verdict.h"
 #include "client/range_format.h"
+#include "client/text_escape.h"
 
 namespace luxbound::client {
 namespace {
@@ -40,7 +41,11 @@ std::string plural(int64_t n, const char* one, const char* many) {
 class TextTable {
  public:
   explicit TextTable(std::vector<std::string> header) { rows_.push_back(std::move(header)); }
-  void add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
+  // Cells hold ids from the scene: their control characters are escaped.
+  void add(std::vector<std::string> row) {
+    for (std::string& cell : row) cell = escape_control_characters(cell);
+    rows_.push_back(std::move(row));
+  }
 
   void print(std::ostream& out) const {
     std::vector<size_t> widths;
@@ -179,10 +184,10 @@ void print_solve_summary(const SummaryContext& context, const SolveResult& resul
   } else {
     for (const GridResult& g : result.grids) grid_points += static_cast<int64_t>(g.cells.size());
   }
-  out << "scene \"" << context.scene_name << "\": " << (scene ? "" : "results for ")
-      << plural(surfaces, "surface", "surfaces") << ", " << plural(grid_count, "grid", "grids")
-      << " (" << plural(grid_points, "point", "points") << "), "
-      << plural(point_count, "calculation point", "calculation points") << "\n";
+  out << "scene \"" << escape_control_characters(context.scene_name)
+      << "\": " << (scene ? "" : "results for ") << plural(surfaces, "surface", "surfaces") << ", "
+      << plural(grid_count, "grid", "grids") << " (" << plural(grid_points, "point", "points")
+      << "), " << plural(point_count, "calculation point", "calculation points") << "\n";
   const SolveStats& st = result.stats;
   const std::string rounds = absl::StrCat(", ", st.refinement_rounds, " refinement rounds");
   out << absl::StrFormat(
@@ -226,8 +231,8 @@ void print_solve_summary(const SummaryContext& context, const SolveResult& resul
       const int64_t met = std::count_if(g.cells.begin(), g.cells.end(), [&](const Range& r) {
         return range_meets_targets(r, context.max_width_lux, context.max_relative_width);
       });
-      out << "  " << g.id << shape << ": E_min " << lux(g.e_min_lux) << ", E_avg "
-          << lux(g.e_avg_lux) << " (estimate "
+      out << "  " << escape_control_characters(g.id) << shape << ": E_min " << lux(g.e_min_lux)
+          << ", E_avg " << lux(g.e_avg_lux) << " (estimate "
           << absl::StrFormat("%.*f", range_decimals(0, g.e_avg_lux.upper),
                              illuminance(g.e_avg_lux).estimate)
           << "), E_max " << lux(g.e_max_lux) << ", U0 " << u0(g.uniformity) << "; target "
@@ -260,7 +265,7 @@ void print_solve_summary(const SummaryContext& context, const SolveResult& resul
   const bool by_relative_width = context.max_relative_width || !context.max_width_lux;
   if (const std::optional<Worst> worst = find_worst(scene, result, by_relative_width)) {
     const Range r = illuminance(worst->range);
-    out << "worst point: " << worst->what;
+    out << "worst point: " << escape_control_characters(worst->what);
     if (worst->position) out << " at " << format_position(*worst->position);
     out << ": " << lux(worst->range) << " lx (width "
         << format_rounded(r.width(), range_decimals(0, r.width()), /*round_up=*/true) << " lx";
@@ -298,9 +303,9 @@ void print_office_verdict(Criterion criterion, const SolveResult& result, std::o
         criterion_is_guaranteed(criterion)
             ? (verdict.verdict == Verdict::kUndecided ? "" : " guaranteed")
             : " (estimated: baseline criterion, not guaranteed)";
-    out << "EN 12464-1 office (work plane \"" << grid.id << "\": E_avg >= " << kOfficeMinAverageLux
-        << " lx, U0 >= " << kOfficeMinUniformity << "): " << verdict_name(verdict.verdict)
-        << certainty << "\n  " << verdict.reason << "\n";
+    out << "EN 12464-1 office (work plane \"" << escape_control_characters(grid.id)
+        << "\": E_avg >= " << kOfficeMinAverageLux << " lx, U0 >= " << kOfficeMinUniformity
+        << "): " << verdict_name(verdict.verdict) << certainty << "\n  " << verdict.reason << "\n";
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "client/text_escape.h"
 #include "server/service/job_id.h"
 #include "spdlog/pattern_formatter.h"
 #include "spdlog/sinks/stdout_sinks.h"
@@ -56,6 +57,21 @@ class JsonMessageFlag final : public spdlog::custom_flag_formatter {
   }
 };
 
+// %* in a text pattern: the message with its control characters escaped, so that a newline
+// in a scene name cannot forge a log line, nor an escape sequence reach a terminal.
+class TextMessageFlag final : public spdlog::custom_flag_formatter {
+ public:
+  void format(const spdlog::details::log_msg& msg, const std::tm&,
+              spdlog::memory_buf_t& dest) override {
+    append(
+        client::escape_control_characters(std::string_view(msg.payload.data(), msg.payload.size())),
+        dest);
+  }
+  std::unique_ptr<custom_flag_formatter> clone() const override {
+    return std::make_unique<TextMessageFlag>();
+  }
+};
+
 // %& in a pattern: `"job":"jobs/...",` on lines of a job logger, nothing on the others.
 class JsonJobFlag final : public spdlog::custom_flag_formatter {
  public:
@@ -87,7 +103,7 @@ absl::Status configure_logging(std::string_view level, LogFormat format) {
     formatter->add_flag<JsonMessageFlag>('*').add_flag<JsonJobFlag>('&').set_pattern(
         R"({"time":"%Y-%m-%dT%H:%M:%S.%fZ","level":"%l",%&"msg":"%*"})");
   } else {
-    formatter->set_pattern("%Y-%m-%dT%H:%M:%S.%eZ %l %n: %v");
+    formatter->add_flag<TextMessageFlag>('*').set_pattern("%Y-%m-%dT%H:%M:%S.%eZ %l %n: %*");
   }
   auto sink = std::make_shared<spdlog::sinks::stderr_sink_mt>();
   sink->set_formatter(std::move(formatter));

@@ -144,6 +144,25 @@ TEST(LuxboundSolve, ManyProblemsPrintTheFirstFiftyThenACount) {
   EXPECT_THAT(run.err, Not(HasSubstr("surfaces[50]")));
 }
 
+// Names and ids are the scene author's free text: the summary prints their control
+// characters escaped, never as escape sequences for the terminal.
+TEST(LuxboundSolve, SummaryEscapesControlCharactersInNamesAndIds) {
+  const std::string scene_path = temp_path("escapes.json");
+  write_file(scene_path, R"({"name": "a\u001b[2Jb", "surfaces": [
+    {"id": "floor\nforged", "reflectance": 0.3,
+     "polygons": [{"vertices": [{}, {"x": 2}, {"x": 2, "y": 2}, {"y": 2}]}]},
+    {"id": "lamp", "exitance_lm_per_m2": 1000,
+     "polygons": [{"vertices": [{"x": 0.5, "y": 0.5, "z": 2}, {"x": 0.5, "y": 1.5, "z": 2},
+                                {"x": 1.5, "y": 1.5, "z": 2}, {"x": 1.5, "y": 0.5, "z": 2}]}]}]})");
+  const RunResult run = run_luxbound({"solve", scene_path, "--target-relative", "0.9"});
+  std::remove(scene_path.c_str());
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("scene \"a\\x1b[2Jb\""));
+  EXPECT_THAT(run.out, HasSubstr("floor\\nforged"));
+  EXPECT_THAT(run.out, Not(HasSubstr("\x1b")));
+  EXPECT_THAT(run.out, Not(HasSubstr("floor\nforged")));
+}
+
 TEST(LuxboundSolve, MalformedSceneFileIsInvalidInput) {
   const std::string scene_path = temp_path("malformed_scene.json");
   write_file(scene_path, R"({"surfaces": [{"id": "floor", "bogus": 1}]})");

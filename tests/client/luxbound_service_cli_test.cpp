@@ -361,6 +361,27 @@ TEST_F(ServiceCliTest, ListShowsTheJobsAndDeleteRemovesThem) {
   EXPECT_THAT(list.out, HasSubstr(b));
 }
 
+// A scene name is the submitter's free text: `list` must not let it forge a row or send an
+// escape sequence to the terminal of whoever lists the jobs, nor the server's text log.
+TEST_F(ServiceCliTest, ListEscapesControlCharactersInSceneNames) {
+  std::string scene = kSmallScene;
+  const std::string plain = R"("name": "small")";
+  scene.replace(scene.find(plain), plain.size(),
+                R"("name": "small\njobs/0000000000000000 SUCCEEDED forged\u001b[2J")");
+  write_file(path("evil.json"), scene);
+  const RunResult submitted =
+      run({"submit", path("evil.json"), "--target-relative", "0.5", "--wait"});
+  ASSERT_EQ(submitted.exit_code, 0) << submitted.err;
+  const RunResult list = run({"list"});
+  ASSERT_EQ(list.exit_code, 0) << list.err;
+  EXPECT_THAT(list.out, MatchesRegex("JOB +STATE +CREATED +PROGRESS +SCENE\n"
+                                     "jobs/[0-9a-f]{16} +SUCCEEDED .* small\\\\njobs/0+ "
+                                     "SUCCEEDED forged\\\\x1b\\[2J\n"));
+  const std::string log = read_file(dir_.str() + "/server.log");
+  EXPECT_THAT(log, HasSubstr("small\\njobs/0000000000000000 SUCCEEDED forged\\x1b[2J"));
+  EXPECT_THAT(log, Not(HasSubstr("\x1b")));
+}
+
 TEST_F(ServiceCliTest, DemoResultTableEndsWithTheOfficeVerdict) {
   // An element budget instead of time: a few refinement rounds, about a second.
   const RunResult submitted = run({"submit", "--demo", "--max-elements", "2000", "--wait"});

@@ -13,6 +13,7 @@ luxbound_service_test(page_token_test page_token_test.cpp)
 luxbound_service_test(eta_test eta_test.cpp)
 luxbound_service_test(job_events_test job_events_test.cpp)
 luxbound_service_test(job_id_test job_id_test.cpp)
+luxbound_service_test(logging_test logging_test.cpp)
 luxbound_service_test(lighting_analysis_service_test lighting_analysis_service_test.cpp)
 
 # End-to-end: runs the built luxbound-server (each test takes a few seconds).
