@@ -39,6 +39,13 @@ class Factory final : public grpc::experimental::ServerInterceptorFactoryInterfa
  public:
   grpc::experimental::Interceptor* CreateServerInterceptor(
       grpc::experimental::ServerRpcInfo* info) override {
+    // Only methods with one request message: in a client stream the end of the stream also
+    // leaves the received message null.
+    const auto type = info->type();
+    if (type != grpc::experimental::ServerRpcInfo::Type::UNARY &&
+        type != grpc::experimental::ServerRpcInfo::Type::SERVER_STREAMING) {
+      return nullptr;
+    }
     return new UndecodableRequestInterceptor(info->method() == nullptr ? "" : info->method());
   }
 };

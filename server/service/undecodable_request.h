@@ -18,7 +18,8 @@ namespace luxbound::service {
 // For ServerBuilder::experimental().SetInterceptorCreators: turns the INTERNAL answer to an
 // undecodable request into INVALID_ARGUMENT "the request is not a valid {method} request:
 // ...". Every other status passes unchanged, RESOURCE_EXHAUSTED too (gRPC's handler for a
-// server without free threads also leaves the message null).
+// server without free threads also leaves the message null). Unary and server-streaming
+// methods only (all of LightingAnalysis): a client stream has no single request to judge.
 std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface>
 undecodable_request_interceptor_factory();
 
