@@ -7,6 +7,7 @@
 #include "absl/strings/str_cat.h"
 #include "client/scene_json.h"
 #include "client/solve_command.h"
+#include "client/text_escape.h"
 #include "client/text_file.h"
 
 namespace luxbound::client {
@@ -71,8 +72,9 @@ int run_import_command(const ImportCommandOptions& options, std::ostream& out, s
     err << "luxbound: " << imported.status().message() << "\n";
     return kExitError;
   }
+  // Warnings quote group and material names as the file has them, control characters too.
   for (const std::string& warning : imported->warnings) {
-    err << "luxbound: warning: " << warning << "\n";
+    err << "luxbound: warning: " << escape_control_characters(warning) << "\n";
   }
   const std::string json = scene_to_json(imported->scene);
   if (json.empty()) {

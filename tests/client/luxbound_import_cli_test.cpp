@@ -79,6 +79,18 @@ TEST(LuxboundImport, WarningsGoToStderr) {
   EXPECT_THAT(run.err, HasSubstr("(0 triangulated, 1 degenerate skipped)"));
 }
 
+TEST(LuxboundImport, WarningsShowControlCharactersOfNamesEscaped) {
+  const std::string obj = temp_path("escapes.obj");
+  std::ofstream(obj) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 2 0 0\n"
+                        "g evil\x1b[2Jname\nf 1 2 3\nf 1 2 4\n";
+  const RunResult run = run_luxbound({"import", obj, "--out", temp_path("escapes.json")});
+  std::remove(obj.c_str());
+  std::remove(temp_path("escapes.json").c_str());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.err, HasSubstr("skipped degenerate face \"f 1 2 4\" of \"evil\\x1b[2Jname\""));
+  EXPECT_THAT(run.err, Not(HasSubstr("\x1b")));
+}
+
 TEST(LuxboundImport, ErrorsExitWithOneOrTwo) {
   const RunResult missing = run_luxbound({"import", temp_path("missing.obj")});
   EXPECT_EQ(missing.exit_code, 1);
