@@ -524,7 +524,15 @@ absl::StatusOr<std::vector<std::vector<Vec3>>> convex_pieces(std::span<const Vec
   const Vec3 normal = newell_normal(v);
   const double twice_area = norm(normal);
   if (!(twice_area > tolerance)) {
-    return degenerate("zero area (collinear vertices, or a self-intersecting outline)");
+    // Straight corners are gone: a zero signed area with a corner left is a crossed outline
+    // whose halves cancel, such as a bow tie.
+    double widest_corner = 0;
+    for (size_t i = 1; i + 1 < v.size(); ++i) {
+      widest_corner = std::max(widest_corner, norm(cross(v[i] - v[0], v[i + 1] - v[0])));
+    }
+    return degenerate(widest_corner > tolerance
+                          ? "self-intersecting outline (its halves cancel to zero area)"
+                          : "zero area (collinear vertices)");
   }
   if (v.size() <= static_cast<size_t>(kMaxPolygonVertices) && make_convex_polygon(v).ok()) {
     return std::vector<std::vector<Vec3>>{v};

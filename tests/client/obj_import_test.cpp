@@ -240,7 +240,8 @@ TEST(ConvexPieces, DegenerateFacesSayWhy) {
   EXPECT_THAT(convex_pieces(line).status().message(), HasSubstr("zero area"));
   // A bow tie whose two halves cancel, and one whose halves do not.
   const std::vector<Vec3> bow_tie = {{0, 0, 0}, {1, 1, 0}, {1, 0, 0}, {0, 1, 0}};
-  EXPECT_FALSE(convex_pieces(bow_tie).ok());
+  EXPECT_EQ(convex_pieces(bow_tie).status().message(),
+            "self-intersecting outline (its halves cancel to zero area)");
   const std::vector<Vec3> uneven = {{0, 0, 0}, {2, 2, 0}, {2, 0, 0}, {0, 1, 0}};
   EXPECT_THAT(convex_pieces(uneven).status().message(), HasSubstr("self-intersecting"));
 }
