@@ -109,7 +109,7 @@ struct SolveOptions {
 inline constexpr double kDefaultRelativeWidth = 0.1;
 
 // Whether `range` meets the targets' widths: max_width_lux and/or max_relative_width, or
-// kDefaultRelativeWidth when neither is set.
+// kDefaultRelativeWidth when neither is set. A range with a non-finite bound never does.
 bool meets_targets(const Range& range, const Targets& targets);
 
 // Errors: INVALID_ARGUMENT for scenes or targets the solver cannot take (with the field),

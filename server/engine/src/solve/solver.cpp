@@ -50,8 +50,8 @@ constexpr double kFinalTolerance = 1e-9;
 constexpr double kSourceSplitRatio = 4;
 // The most links reserved ahead (72 bytes of address space each, see link_initial()).
 constexpr int64_t kMaxReservedLinks = int64_t{1} << 25;
-// Initial links are computed in batches of about this many, with budget and cancel checks
-// between them (a batch of the demo takes a few milliseconds).
+// Links are computed in batches of about this many (initial links, and each round's new
+// links), with cancel (and, while linking, budget) checks between them.
 constexpr size_t kLinkBatch = 4096;
 
 struct OutputPoint {
@@ -153,6 +153,7 @@ class Solver {
   std::optional<StopReason> spent_budget(int64_t planned_links = 0) const;
   bool budget_left(int64_t planned_links = 0) const { return !spent_budget(planned_links); }
   bool time_left() const;
+  bool cancelled() const { return options_.cancel && options_.cancel->load(); }
 
   const Scene& scene_;
   const Targets& targets_;
@@ -389,8 +390,7 @@ absl::Status Solver::link_initial() {
           if (point || el[r].root_polygon != el[s].root_polygon)
             batch.push_back(Link::between(r, s));
       }
-      if (options_.cancel && options_.cancel->load())
-        return absl::CancelledError("solve cancelled");
+      if (cancelled()) return absl::CancelledError("solve cancelled");
       if ((linking_stop_ = spent_budget(static_cast<int64_t>(batch.size())))) continue;
       const auto t0 = Clock::now();
       parallel(batch.size(), [&](size_t i) {
@@ -597,7 +597,7 @@ void Solver::iterate_bounds(double tolerance) {
     }
     pull();
     snapshot();
-    if (change <= tolerance * scale || !time_left()) break;
+    if (change <= tolerance * scale || !time_left() || cancelled()) break;
   }
   seconds_last_iteration_ = std::chrono::duration<double>(Clock::now() - t0).count();
   stats_.seconds_iterate += seconds_last_iteration_;
@@ -798,15 +798,22 @@ void Solver::apply_splits(const std::vector<Split>& splits) {
   links_into_.resize(el.size());
   std::vector<std::array<Link, 4>> children(splits.size());
   const auto t0 = Clock::now();
-  parallel(4 * splits.size(), [&](size_t k) {
-    const Split& sp = splits[k / 4];
-    const int child = el[sp.side].first_child + static_cast<int>(k % 4);
-    const Link& parent = sp.point ? point_links_[sp.index] : links_[sp.index];
-    Link l = sp.point || !sp.split_receiver ? Link::between(parent.receiver, child)
-                                            : Link::between(child, parent.source);
-    compute_link(l, parent.candidates, sp.point);
-    children[k / 4][k % 4] = std::move(l);
-  });
+  // In batches, so that a cancel reaches a long round within one batch (the solve then ends
+  // without installing anything).
+  for (size_t first = 0; first < splits.size(); first += kLinkBatch / 4) {
+    if (cancelled()) return;
+    const size_t count = std::min(kLinkBatch / 4, splits.size() - first);
+    parallel(4 * count, [&](size_t k) {
+      const size_t i = first + k / 4;
+      const Split& sp = splits[i];
+      const int child = el[sp.side].first_child + static_cast<int>(k % 4);
+      const Link& parent = sp.point ? point_links_[sp.index] : links_[sp.index];
+      Link l = sp.point || !sp.split_receiver ? Link::between(parent.receiver, child)
+                                              : Link::between(child, parent.source);
+      compute_link(l, parent.candidates, sp.point);
+      children[i][k % 4] = std::move(l);
+    });
+  }
   if (!splits.empty()) {
     seconds_per_link_ = std::chrono::duration<double>(Clock::now() - t0).count() /
                         static_cast<double>(4 * splits.size());
@@ -1036,7 +1043,7 @@ absl::StatusOr<SolveResult> Solver::run() {
       options_.on_progress({round == 0 ? "linking" : "refining", current.stats.elements,
                             current.stats.links, widest, total ? double(met) / total : 1.0});
     }
-    if (options_.cancel && options_.cancel->load()) return absl::CancelledError("solve cancelled");
+    if (cancelled()) return absl::CancelledError("solve cancelled");
     memory_ = {resident_bytes(), current.stats.elements, current.stats.links,
                gathering_.term_count() / std::max<int64_t>(1, current.stats.elements)};
     std::optional<StopReason> stop;
@@ -1048,6 +1055,7 @@ absl::StatusOr<SolveResult> Solver::run() {
       // No split planned: the budget ran out meanwhile, or none would narrow a missed range.
       stop = spent_budget().value_or(StopReason::kNoFurtherRefinement);
     }
+    if (cancelled()) return absl::CancelledError("solve cancelled");
     if (stop) {
       iterate_bounds(kFinalTolerance);
       current = results();
