@@ -104,6 +104,41 @@ TEST(SolverLinking, MemoryAndLinkBudgetsStopTheLinkingWithValidRanges) {
   }
 }
 
+TEST(SolverLinking, AReceiverCutOffMidwayKeepsItsLinksAndAValidRange) {
+  // A 2 x 2 m luminous ceiling of 33 x 33 tiles (B = e exactly: they reflect nothing) 1 m above
+  // a point facing it: E = e F = e 0.5541264240 (MATH.md 1). The tiles see nothing of each
+  // other, so the only links are the point's 1089; the link budget stops them after the first
+  // batch of 1024.
+  const double e = 1000, exact = e * 0.5541264240;
+  Scene scene;
+  Surface ceiling;
+  ceiling.id = "ceiling";
+  ceiling.exitance_lm_per_m2 = e;
+  const int n = 33;
+  const double s = 2.0 / n;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const Vec3 c{-1 + i * s, -1 + j * s, 1};
+      ceiling.polygons.push_back(
+          testing::polygon({c, c + Vec3{0, s, 0}, c + Vec3{s, s, 0}, c + Vec3{s, 0, 0}}));
+    }
+  scene.surfaces.push_back(ceiling);
+  scene.points = {{"below", {0, 0, 0}, {0, 0, 1}}};
+  Targets t;
+  t.budget.max_links = 1050;
+  auto r = solve(scene, t);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_EQ(r->stats.stop_reason, StopReason::kMaxLinks);
+  EXPECT_EQ(r->stats.links, 1024);
+  const Range& range = r->points[0].illuminance_lux;
+  EXPECT_LE(range.lower, exact * (1 + 1e-9));
+  EXPECT_GE(range.upper, exact * (1 - 1e-9));
+  // The links it has count from below; from above, the tiles it has not linked may fill what
+  // the linked ones leave of a form factor of 1, at most at radiosity e.
+  EXPECT_GT(range.lower, 0.3 * exact);
+  EXPECT_LE(range.upper, e * (1 + 1e-9));
+}
+
 TEST(SolverLinking, CancelDuringTheLinkingEndsTheSolve) {
   const Scene scene = furnace(20, kE, kRho);
   std::atomic<bool> cancel{false};

@@ -52,7 +52,7 @@ constexpr double kSourceSplitRatio = 4;
 constexpr int64_t kMaxReservedLinks = int64_t{1} << 25;
 // Links are computed in batches of about this many (initial links, and each round's new
 // links), with cancel (and, while linking, budget) checks between them.
-constexpr size_t kLinkBatch = 4096;
+constexpr size_t kLinkBatch = 1024;
 
 struct OutputPoint {
   std::string id;
@@ -369,28 +369,35 @@ absl::Status Solver::link_initial() {
     if (el[r].is_source) sources.push_back(r);
     if (el[r].is_source || wanted_surface_[el[r].surface]) receivers.push_back(r);
   }
-  // Each receiver with all of its sources, in batches of whole receivers. Before each batch
+  // Each receiver with all of its sources, in batches of kLinkBatch links. Before each batch
   // the cancel flag and the budget (its links at the last batch's rate) are checked; once the
-  // budget is spent the receivers left get no links and keep valid ranges through
+  // budget is spent the receivers left, and the one cut off, keep valid ranges through
   // unlinked_root_ / unlinked_point_, and the solve stops at its first round.
   auto link_all = [&](size_t count, bool point, const auto& receiver_of,
                       std::vector<bool>& unlinked, std::vector<Link>& table,
                       std::vector<std::vector<int>>& lists) -> absl::Status {
+    if (sources.empty()) return absl::OkStatus();
     std::vector<Link> batch;
-    for (size_t next = 0; next < count;) {
+    // The next (receiver, source) pair to link; a large receiver spans several batches.
+    size_t next = 0, next_source = 0;
+    while (next < count) {
       if (linking_stop_) {
         for (; next < count; ++next) unlinked[receiver_of(next)] = true;
         break;
       }
       batch.clear();
-      size_t end = next;
-      for (; end < count && batch.size() < kLinkBatch; ++end) {
+      size_t end = next, end_source = next_source;
+      while (end < count && batch.size() < kLinkBatch) {
         const int r = receiver_of(end);
-        for (int s : sources)
-          if (point || el[r].root_polygon != el[s].root_polygon)
-            batch.push_back(Link::between(r, s));
+        const int s = sources[end_source];
+        if (point || el[r].root_polygon != el[s].root_polygon) batch.push_back(Link::between(r, s));
+        if (++end_source == sources.size()) {
+          end_source = 0;
+          ++end;
+        }
       }
       if (cancelled()) return absl::CancelledError("solve cancelled");
+      // A receiver cut off here keeps its links so far and gathers the rest as "anything".
       if ((linking_stop_ = spent_budget(static_cast<int64_t>(batch.size())))) continue;
       const auto t0 = Clock::now();
       parallel(batch.size(), [&](size_t i) {
@@ -406,6 +413,7 @@ absl::Status Solver::link_initial() {
         table.push_back(std::move(l));
       }
       next = end;
+      next_source = end_source;
     }
     return absl::OkStatus();
   };
