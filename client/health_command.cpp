@@ -24,7 +24,8 @@ CLI::App* add_health_subcommand(CLI::App& app, HealthCommandOptions& options) {
 }
 
 int run_health_command(const HealthCommandOptions& options, std::ostream& out, std::ostream& err) {
-  const ServiceConnection connection(options.service.server);
+  const ServiceConnection connection(options.service);
+  if (!connection.setup().ok()) return connection.report_setup(err);
   auto stub = grpc::health::v1::Health::NewStub(connection.channel());
   grpc::ClientContext context;
   ServiceConnection::set_unary_deadline(&context);

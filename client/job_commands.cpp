@@ -78,7 +78,8 @@ CLI::App* add_list_subcommand(CLI::App& app, ListCommandOptions& options) {
 }
 
 int run_cancel_command(const JobCommandOptions& options, std::ostream& out, std::ostream& err) {
-  const ServiceConnection connection(options.service.server);
+  const ServiceConnection connection(options.service);
+  if (!connection.setup().ok()) return connection.report_setup(err);
   auto stub = v1::LightingAnalysis::NewStub(connection.channel());
   grpc::ClientContext context;
   ServiceConnection::set_unary_deadline(&context);
@@ -94,7 +95,8 @@ int run_cancel_command(const JobCommandOptions& options, std::ostream& out, std:
 }
 
 int run_delete_command(const JobCommandOptions& options, std::ostream& out, std::ostream& err) {
-  const ServiceConnection connection(options.service.server);
+  const ServiceConnection connection(options.service);
+  if (!connection.setup().ok()) return connection.report_setup(err);
   auto stub = v1::LightingAnalysis::NewStub(connection.channel());
   grpc::ClientContext context;
   ServiceConnection::set_unary_deadline(&context);
@@ -109,7 +111,8 @@ int run_delete_command(const JobCommandOptions& options, std::ostream& out, std:
 }
 
 int run_list_command(const ListCommandOptions& options, std::ostream& out, std::ostream& err) {
-  const ServiceConnection connection(options.service.server);
+  const ServiceConnection connection(options.service);
+  if (!connection.setup().ok()) return connection.report_setup(err);
   auto stub = v1::LightingAnalysis::NewStub(connection.channel());
   v1::ListJobsRequest request;
   request.set_page_size(options.page_size);

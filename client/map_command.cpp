@@ -211,7 +211,8 @@ int run_map_command(const MapCommandOptions& options, std::ostream& out, std::os
     err << "luxbound: " << request.status().message() << "\n";
     return kExitInvalidInput;
   }
-  const ServiceConnection connection(options.service.server);
+  const ServiceConnection connection(options.service);
+  if (!connection.setup().ok()) return connection.report_setup(err);
   auto stub = v1::LightingAnalysis::NewStub(connection.channel());
   grpc::ClientContext context;
   context.set_deadline(std::chrono::system_clock::now() +

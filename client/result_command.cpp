@@ -76,7 +76,8 @@ CLI::App* add_result_subcommand(CLI::App& app, ResultCommandOptions& options) {
 }
 
 int run_result_command(const ResultCommandOptions& options, std::ostream& out, std::ostream& err) {
-  const ServiceConnection connection(options.service.server);
+  const ServiceConnection connection(options.service);
+  if (!connection.setup().ok()) return connection.report_setup(err);
   auto stub = v1::LightingAnalysis::NewStub(connection.channel());
   const std::string action = "get the result of " + options.job;
   v1::SolveResult result;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "absl/status/status.h"
 #include "client/field_violation.h"
 
 namespace CLI {
@@ -24,11 +25,18 @@ inline constexpr char kServerEnvironmentVariable[] = "LUXBOUND_SERVER";
 // Unary calls (submit, get, list, cancel, delete, result, health) give up after this long.
 inline constexpr double kUnaryDeadlineSeconds = 30;
 
+inline constexpr char kTokenEnvironmentVariable[] = "LUXBOUND_TOKEN";
+
 struct ServiceOptions {
-  std::string server = kDefaultServer;  // HOST:PORT
+  std::string server = kDefaultServer;  // HOST:PORT, or https://HOST:PORT for TLS
+  bool tls = false;                     // TLS (also implied by https:// and the --tls-* files)
+  std::string tls_ca;                   // PEM roots to trust; empty: the system's
+  std::string tls_cert, tls_key;        // a client certificate and key, for mutual TLS
+  std::string token_file;               // the bearer token; empty: $LUXBOUND_TOKEN, if set
 };
 
-// Adds --server HOST:PORT (default: $LUXBOUND_SERVER, else kDefaultServer) to `command`.
+// Adds --server HOST:PORT (default: $LUXBOUND_SERVER, else kDefaultServer), --tls,
+// --tls-ca, --tls-cert, --tls-key and --token-file to `command`.
 void add_server_flag(CLI::App& command, ServiceOptions& options);
 
 // A connection to the server. Messages up to 2 GiB are accepted (a result of a big scene is
@@ -36,7 +44,14 @@ void add_server_flag(CLI::App& command, ServiceOptions& options);
 // through NATs and proxies.
 class ServiceConnection {
  public:
-  explicit ServiceConnection(const std::string& address);
+  // Reads the TLS files and the token; a problem with them is in setup().
+  explicit ServiceConnection(const ServiceOptions& options);
+
+  // OK, or why the connection could not be set up (an unreadable --tls-ca, --token-file...);
+  // then the channel is not usable.
+  const absl::Status& setup() const { return setup_; }
+  // Prints setup()'s problem ("luxbound: ...") and returns kExitInvalidInput.
+  int report_setup(std::ostream& err) const;
 
   const std::string& address() const { return address_; }
   const std::shared_ptr<grpc::Channel>& channel() const { return channel_; }
@@ -52,6 +67,7 @@ class ServiceConnection {
 
  private:
   std::string address_;
+  absl::Status setup_;
   std::shared_ptr<grpc::Channel> channel_;
 };
 

@@ -81,7 +81,8 @@ int run_submit_command(const SubmitCommandOptions& options, std::ostream& out, s
   *request.mutable_targets() = make_targets(options.targets);
   request.set_request_id(options.request_id);
 
-  const ServiceConnection connection(options.service.server);
+  const ServiceConnection connection(options.service);
+  if (!connection.setup().ok()) return connection.report_setup(err);
   auto stub = v1::LightingAnalysis::NewStub(connection.channel());
   grpc::ClientContext context;
   ServiceConnection::set_unary_deadline(&context);

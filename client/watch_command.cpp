@@ -80,7 +80,8 @@ int watch_job(const ServiceConnection& connection, const std::string& job, Progr
 }
 
 int run_watch_command(const WatchCommandOptions& options, std::ostream& out, std::ostream& err) {
-  const ServiceConnection connection(options.service.server);
+  const ServiceConnection connection(options.service);
+  if (!connection.setup().ok()) return connection.report_setup(err);
   return watch_job(connection, options.job, progress_style_for_stderr(), out, err);
 }
 

@@ -1,7 +1,7 @@
 // luxbound-server: the lighting-analysis gRPC service (luxbound.v1.LightingAnalysis).
 // Prints "listening on HOST:PORT" on stdout once it serves; logs go to stderr. SIGTERM or
 // SIGINT drains and stops it (exit 0); a second signal while draining exits at once (the
-// jobs still running are re-queued at the next start).
+// jobs still running are re-queued at the next start). SIGHUP reloads the tokens file.
 #include <pthread.h>
 #include <signal.h>
 
@@ -22,6 +22,7 @@ namespace {
 
 using luxbound::service::LogFormat;
 using luxbound::service::ServerOptions;
+using luxbound::service::TenantQuotas;
 
 constexpr int kExitError = 1;
 constexpr int kExitUsage = 2;
@@ -30,7 +31,7 @@ struct Flags {
   ServerOptions server;
   double retention_hours = 168;
   double shutdown_grace_seconds = 20;
-  bool no_reflection = false;
+  bool no_reflection = false;  // the default since reflection is off; kept for old configs
   std::string log_level = "info";
   std::string log_format = "text";
 };
@@ -73,7 +74,46 @@ void add_flags(CLI::App& app, Flags& flags, CLI::Option** threads_option) {
                  "text (one line per event) or json (one object per line)")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
-  app.add_flag("--no-reflection", flags.no_reflection, "do not offer gRPC server reflection");
+  CLI::Option* reflection = app.add_flag("--reflection", flags.server.reflection,
+                                         "offer gRPC server reflection (off by default)");
+  app.add_flag("--no-reflection", flags.no_reflection,
+               "do not offer reflection: the default; accepted so that older configs still work")
+      ->excludes(reflection);
+  app.add_option("--tls-cert", flags.server.tls_cert,
+                 "TLS certificate chain (PEM) of the gRPC port; needs --tls-key");
+  app.add_option("--tls-key", flags.server.tls_key,
+                 "TLS private key (PEM, unencrypted) of --tls-cert");
+  app.add_option("--tls-client-ca", flags.server.tls_client_ca,
+                 "mutual TLS: clients must present a certificate signed by this CA (PEM)");
+  app.add_flag("--insecure", flags.server.insecure,
+               "allow plaintext on a non-loopback --listen address (without TLS the server "
+               "listens on loopback addresses only)");
+  app.add_option("--tokens", flags.server.tokens_file,
+                 "bearer tokens file: `TENANT SHA256-OF-TOKEN` per line; reloaded on SIGHUP and "
+                 "when it changes; without it the server is single-tenant and unauthenticated");
+  TenantQuotas& quotas = flags.server.quotas;
+  app.add_option("--tenant-max-active-jobs", quotas.max_active_jobs,
+                 "most QUEUED + RUNNING jobs per tenant; 0: no limit")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--tenant-max-stored-bytes", quotas.max_stored_bytes,
+                 "most bytes of scenes, targets and results stored per tenant, checked at "
+                 "submission; 0: no limit")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--job-max-seconds", quotas.max_job_seconds,
+                 "most targets.budget.max_seconds a job may ask for (more is refused; unset gets "
+                 "this if below the engine's 600 s); 0: no cap")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--job-max-elements", quotas.max_job_elements,
+                 "most targets.budget.max_elements a job may ask for; 0: no cap")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--job-max-memory-bytes", quotas.max_job_memory_bytes,
+                 "most targets.budget.max_memory_bytes a job may ask for; 0: no cap")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--shutdown-grace-seconds", flags.shutdown_grace_seconds,
                  "on SIGTERM, how long running jobs may finish before they are stopped and "
                  "re-queued, s")
@@ -88,7 +128,9 @@ int run(int argc, char** argv) {
   sigemptyset(&stop_signals);
   sigaddset(&stop_signals, SIGTERM);
   sigaddset(&stop_signals, SIGINT);
-  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  sigset_t handled_signals = stop_signals;
+  sigaddset(&handled_signals, SIGHUP);
+  pthread_sigmask(SIG_BLOCK, &handled_signals, nullptr);
   signal(SIGPIPE, SIG_IGN);  // a closed stdout must not kill the server
 
   CLI::App app{"luxbound-server: the luxbound lighting-analysis gRPC service", "luxbound-server"};
@@ -107,7 +149,6 @@ int run(int argc, char** argv) {
   flags.server.retention = flags.retention_hours == 0 ? absl::ZeroDuration()
                                                       : absl::Seconds(flags.retention_hours * 3600);
   flags.server.shutdown_grace = absl::Seconds(flags.shutdown_grace_seconds);
-  flags.server.reflection = !flags.no_reflection;
   if (absl::Status s = luxbound::service::configure_logging(
           flags.log_level, flags.log_format == "json" ? LogFormat::kJson : LogFormat::kText);
       !s.ok()) {
@@ -124,7 +165,11 @@ int run(int argc, char** argv) {
   std::cout << "listening on " << (*server)->address() << std::endl;  // the tests wait for it
 
   int signal_number = 0;
-  sigwait(&stop_signals, &signal_number);
+  for (;;) {
+    sigwait(&handled_signals, &signal_number);
+    if (signal_number != SIGHUP) break;
+    (*server)->reload_tokens();
+  }
   spdlog::info("received {}", signal_number == SIGTERM ? "SIGTERM" : "SIGINT");
   std::thread([stop_signals] {
     int again = 0;

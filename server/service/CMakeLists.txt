@@ -3,8 +3,11 @@
 find_package(gRPC CONFIG REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(spdlog REQUIRED)
+# Token hashes (SHA-256) and PEM checks; gRPC itself links the same OpenSSL.
+find_package(OpenSSL REQUIRED)
 
 add_library(luxbound_service STATIC
+  bearer_auth.cpp
   eta.cpp
   grpc_status.cpp
   job_events.cpp
@@ -20,15 +23,20 @@ add_library(luxbound_service STATIC
   request_fingerprint.cpp
   retention_sweeper.cpp
   running_jobs.cpp
+  server_credentials.cpp
   sqlite_database.cpp
   sqlite_job_store.cpp
   stored_solution.cpp
+  tenant_quotas.cpp
+  tenant_tokens.cpp
+  token_file_watcher.cpp
+  token_hash.cpp
   worker_pool.cpp
 )
 # Headers are included as "server/service/<name>.h".
 target_include_directories(luxbound_service PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(luxbound_service
   PUBLIC luxbound_service_proto luxbound_client_core luxbound_engine luxbound_render gRPC::grpc++
-         gRPC::grpc++_reflection SQLite::SQLite3 spdlog::spdlog absl::status absl::statusor
+         gRPC::grpc++_reflection SQLite::SQLite3 OpenSSL::Crypto spdlog::spdlog absl::status absl::statusor
          absl::strings absl::str_format absl::time
   PRIVATE luxbound_flags)

@@ -29,6 +29,10 @@ std::string new_job_id() {
 
 std::string job_name(std::string_view id) { return absl::StrCat(kPrefix, std::string(id)); }
 
+absl::Status job_not_found(std::string_view id) {
+  return absl::NotFoundError(absl::StrCat(job_name(id), " not found"));
+}
+
 absl::StatusOr<std::string> job_id_from_name(std::string_view name) {
   const bool ok = name.size() == kPrefixLength + kJobIdLength && name.starts_with(kPrefix) &&
                   std::all_of(name.begin() + kPrefixLength, name.end(), is_lower_hex);

@@ -22,6 +22,7 @@ using JobState = luxbound::v1::Job::State;
 // One job as stored, without its (possibly large) scene, targets and result.
 struct JobRecord {
   std::string id;        // 16 lowercase hex digits; the API name is "jobs/" + id
+  std::string tenant;    // who submitted it; empty in single-tenant mode (no --tokens)
   int64_t position = 0;  // submission order, increasing; the paging cursor
   JobState state = luxbound::v1::Job::QUEUED;
   std::string request_id;   // empty: none
@@ -43,13 +44,21 @@ struct JobInput {
   std::string targets;
 };
 
+// Per-tenant limits that create() checks in the same transaction as the insert; 0: none.
+struct Admission {
+  int64_t max_active_jobs = 0;   // QUEUED + RUNNING jobs of the tenant
+  int64_t max_stored_bytes = 0;  // scenes, targets, results and solutions of the tenant
+};
+
 struct NewJob {
+  std::string tenant;      // the owner; request_id deduplication is per tenant
   std::string request_id;  // empty: no deduplication
   std::string fingerprint;
   std::string scene_name;
   luxbound::v1::TargetsSummary targets_summary;
   JobInput input;
   absl::Time create_time;
+  Admission admission;
 };
 
 struct CreatedJob {
@@ -63,6 +72,7 @@ struct ClaimedJob {
 };
 
 struct ListQuery {
+  std::string tenant;            // only this tenant's jobs
   std::vector<JobState> states;  // empty: every state
   int64_t after_position = 0;    // only jobs with a greater position
   int limit = 50;                // >= 1
@@ -93,9 +103,10 @@ class JobStore {
  public:
   virtual ~JobStore() = default;
 
-  // Stores a QUEUED job with a fresh id. With a request_id that is already stored, stores
-  // nothing and returns the earlier job (created = false), or ALREADY_EXISTS if that job's
-  // fingerprint differs.
+  // Stores a QUEUED job with a fresh id. With a request_id that the same tenant already
+  // stored, stores nothing and returns the earlier job (created = false), or ALREADY_EXISTS
+  // if that job's fingerprint differs. RESOURCE_EXHAUSTED, naming the limit and its value,
+  // if a new job would exceed `job.admission`.
   virtual absl::StatusOr<CreatedJob> create(const NewJob& job) = 0;
 
   // NOT_FOUND for an unknown id.

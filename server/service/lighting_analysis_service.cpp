@@ -10,6 +10,7 @@
 #include "absl/strings/str_cat.h"
 #include "client/field_violation.h"
 #include "client/scene_conversion.h"
+#include "server/service/bearer_auth.h"
 #include "server/service/grpc_status.h"
 #include "server/service/job_id.h"
 #include "server/service/job_proto.h"
@@ -78,12 +79,38 @@ std::optional<grpc::Status> caller_gone(grpc::ServerContext* context) {
   return std::nullopt;
 }
 
+// ", tenant NAME" for a log line; nothing in single-tenant mode. Tenant names are checked
+// (tenant_tokens.h): they cannot forge log lines.
+std::string tenant_note(const std::string& tenant) {
+  return tenant.empty() ? std::string() : absl::StrCat(", tenant ", tenant);
+}
+
 }  // namespace
 
-LightingAnalysisService::LightingAnalysisService(JobStore* store, JobEvents* events,
-                                                 RunningJobs* running,
+LightingAnalysisService::LightingAnalysisService(const ServiceContext& context,
                                                  std::function<void()> on_queued)
-    : store_(store), events_(events), running_(running), on_queued_(std::move(on_queued)) {}
+    : store_(context.store),
+      tokens_(context.tokens),
+      quotas_(context.quotas),
+      events_(context.events),
+      running_(context.running),
+      on_queued_(std::move(on_queued)) {}
+
+absl::StatusOr<JobRecord> LightingAnalysisService::caller_job(const grpc::ServerContext& context,
+                                                              const std::string& name,
+                                                              grpc::Status* error) {
+  const absl::StatusOr<std::string> tenant = caller_tenant(context, tokens_);
+  if (!tenant.ok()) {
+    *error = to_grpc_status(tenant.status());
+    return tenant.status();
+  }
+  const absl::StatusOr<std::string> id = request_job_id(name, error);
+  if (!id.ok()) return id.status();
+  absl::StatusOr<JobRecord> record = store_->get(*id);
+  if (record.ok() && record->tenant != *tenant) record = job_not_found(*id);
+  if (!record.ok()) *error = to_grpc_status(record.status());
+  return record;
+}
 
 Job LightingAnalysisService::view(const JobRecord& record) {
   Job job = to_job(record);
@@ -98,6 +125,8 @@ Job LightingAnalysisService::view(const JobRecord& record) {
 grpc::Status LightingAnalysisService::SubmitJob(grpc::ServerContext* context,
                                                 const luxbound::v1::SubmitJobRequest* request,
                                                 Job* response) {
+  const absl::StatusOr<std::string> tenant = caller_tenant(*context, tokens_);
+  if (!tenant.ok()) return to_grpc_status(tenant.status());
   if (draining_) {
     return to_grpc_status(absl::UnavailableError(
         "the server is shutting down and takes no new jobs; retry with the same request_id"));
@@ -118,23 +147,30 @@ grpc::Status LightingAnalysisService::SubmitJob(grpc::ServerContext* context,
     append_with_prefix("targets", std::move(target_violations), &violations);
   }
   if (!violations.empty()) return invalid_request(violations);
+  luxbound::v1::Targets targets = request->targets();
+  if (absl::Status s = apply_job_caps(quotas_, targets.mutable_budget()); !s.ok()) {
+    return to_grpc_status(s);
+  }
   if (std::optional<grpc::Status> gone = caller_gone(context)) return *gone;
 
   NewJob job;
+  job.tenant = *tenant;
   job.request_id = request->request_id();
   job.scene_name = truncate_utf8(request->scene().name(), kMaxSceneNameBytes);
-  job.targets_summary = summarize_targets(request->targets());
+  job.targets_summary = summarize_targets(targets);
   job.input.scene = deterministic_bytes(request->scene());
-  job.input.targets = deterministic_bytes(request->targets());
-  job.fingerprint = request_fingerprint(job.input.scene, job.input.targets);
+  job.input.targets = deterministic_bytes(targets);
+  // Of the request as sent, so that a retry matches even if the caps changed meanwhile.
+  job.fingerprint = request_fingerprint(job.input.scene, deterministic_bytes(request->targets()));
   job.create_time = absl::Now();
+  job.admission = admission(quotas_);
   absl::StatusOr<CreatedJob> created = store_->create(job);
   if (!created.ok()) return to_grpc_status(created.status());
   const auto log = job_logger(created->job.id);
   if (created->created) {
-    log->info("queued: scene \"{}\" ({} surfaces, {} bytes){}",
-              truncate_utf8(job.scene_name, kMaxLoggedNameBytes), request->scene().surfaces_size(),
-              job.input.scene.size(),
+    // Sizes only: the log never holds scene contents (names included).
+    log->info("queued: {} surfaces, {} bytes{}{}", request->scene().surfaces_size(),
+              job.input.scene.size(), tenant_note(job.tenant),
               job.request_id.empty() ? "" : absl::StrCat(", request_id ", job.request_id));
     on_queued_();
   } else {
@@ -145,25 +181,26 @@ grpc::Status LightingAnalysisService::SubmitJob(grpc::ServerContext* context,
   return grpc::Status::OK;
 }
 
-grpc::Status LightingAnalysisService::GetJob(grpc::ServerContext*,
+grpc::Status LightingAnalysisService::GetJob(grpc::ServerContext* context,
                                              const luxbound::v1::GetJobRequest* request,
                                              Job* response) {
   grpc::Status error;
-  const absl::StatusOr<std::string> id = request_job_id(request->name(), &error);
-  if (!id.ok()) return error;
-  absl::StatusOr<JobRecord> record = store_->get(*id);
-  if (!record.ok()) return to_grpc_status(record.status());
+  const absl::StatusOr<JobRecord> record = caller_job(*context, request->name(), &error);
+  if (!record.ok()) return error;
   *response = view(*record);
   return grpc::Status::OK;
 }
 
-grpc::Status LightingAnalysisService::ListJobs(grpc::ServerContext*,
+grpc::Status LightingAnalysisService::ListJobs(grpc::ServerContext* context,
                                                const luxbound::v1::ListJobsRequest* request,
                                                luxbound::v1::ListJobsResponse* response) {
+  const absl::StatusOr<std::string> tenant = caller_tenant(*context, tokens_);
+  if (!tenant.ok()) return to_grpc_status(tenant.status());
   if (request->page_size() < 0) {
     return invalid_field("page_size", absl::StrCat("must be >= 0, got ", request->page_size()));
   }
   ListQuery query;
+  query.tenant = *tenant;
   query.limit =
       request->page_size() == 0 ? kDefaultPageSize : std::min(request->page_size(), kMaxPageSize);
   for (int i = 0; i < request->states_size(); ++i) {
@@ -192,12 +229,13 @@ grpc::Status LightingAnalysisService::ListJobs(grpc::ServerContext*,
   return grpc::Status::OK;
 }
 
-grpc::Status LightingAnalysisService::CancelJob(grpc::ServerContext*,
+grpc::Status LightingAnalysisService::CancelJob(grpc::ServerContext* context,
                                                 const luxbound::v1::CancelJobRequest* request,
                                                 Job* response) {
   grpc::Status error;
-  const absl::StatusOr<std::string> id = request_job_id(request->name(), &error);
-  if (!id.ok()) return error;
+  const absl::StatusOr<JobRecord> owned = caller_job(*context, request->name(), &error);
+  if (!owned.ok()) return error;
+  const std::string* id = &owned->id;
   absl::StatusOr<JobRecord> record = store_->request_cancel(*id, absl::Now());
   if (!record.ok()) return to_grpc_status(record.status());
   const auto log = job_logger(*id);
@@ -213,14 +251,14 @@ grpc::Status LightingAnalysisService::CancelJob(grpc::ServerContext*,
   return grpc::Status::OK;
 }
 
-grpc::Status LightingAnalysisService::DeleteJob(grpc::ServerContext*,
+grpc::Status LightingAnalysisService::DeleteJob(grpc::ServerContext* context,
                                                 const luxbound::v1::DeleteJobRequest* request,
                                                 google::protobuf::Empty*) {
   grpc::Status error;
-  const absl::StatusOr<std::string> id = request_job_id(request->name(), &error);
-  if (!id.ok()) return error;
-  if (absl::Status s = store_->remove(*id); !s.ok()) return to_grpc_status(s);
-  job_logger(*id)->info("deleted");
+  const absl::StatusOr<JobRecord> owned = caller_job(*context, request->name(), &error);
+  if (!owned.ok()) return error;
+  if (absl::Status s = store_->remove(owned->id); !s.ok()) return to_grpc_status(s);
+  job_logger(owned->id)->info("deleted");
   return grpc::Status::OK;
 }
 
@@ -228,8 +266,9 @@ grpc::Status LightingAnalysisService::WatchJob(
     grpc::ServerContext* context, const luxbound::v1::WatchJobRequest* request,
     grpc::ServerWriter<luxbound::v1::WatchJobResponse>* writer) {
   grpc::Status error;
-  const absl::StatusOr<std::string> id = request_job_id(request->name(), &error);
-  if (!id.ok()) return error;
+  const absl::StatusOr<JobRecord> owned = caller_job(*context, request->name(), &error);
+  if (!owned.ok()) return error;
+  const std::string* id = &owned->id;
   // Subscribe before reading the snapshot, so that no change in between is missed.
   JobEvents::Subscription subscription = events_->subscribe(*id);
   absl::StatusOr<JobRecord> record = store_->get(*id);
@@ -276,12 +315,13 @@ grpc::Status LightingAnalysisService::WatchJob(
   return grpc::Status::OK;
 }
 
-grpc::Status LightingAnalysisService::GetResult(grpc::ServerContext*,
+grpc::Status LightingAnalysisService::GetResult(grpc::ServerContext* context,
                                                 const luxbound::v1::GetResultRequest* request,
                                                 luxbound::v1::SolveResult* response) {
   grpc::Status error;
-  const absl::StatusOr<std::string> id = request_job_id(request->name(), &error);
-  if (!id.ok()) return error;
+  const absl::StatusOr<JobRecord> owned = caller_job(*context, request->name(), &error);
+  if (!owned.ok()) return error;
+  const std::string* id = &owned->id;
   absl::StatusOr<std::string> bytes = store_->get_result(*id);
   if (!bytes.ok()) return to_grpc_status(bytes.status());
   if (!response->ParseFromString(*bytes)) {
@@ -295,9 +335,9 @@ grpc::Status LightingAnalysisService::RenderMap(
     grpc::ServerContext* context, const luxbound::v1::RenderMapRequest* request,
     grpc::ServerWriter<luxbound::v1::RenderMapChunk>* writer) {
   grpc::Status error;
-  const absl::StatusOr<std::string> id = request_job_id(request->name(), &error);
-  if (!id.ok()) return error;
-  return render_map_rpc(store_, *id, *request, context, writer);
+  const absl::StatusOr<JobRecord> owned = caller_job(*context, request->name(), &error);
+  if (!owned.ok()) return error;
+  return render_map_rpc(store_, owned->id, *request, context, writer);
 }
 
 }  // namespace luxbound::service

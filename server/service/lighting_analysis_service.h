@@ -1,6 +1,8 @@
 // The gRPC service luxbound.v1.LightingAnalysis (proto/luxbound/v1/service.proto) on the
 // synchronous API: validation with field paths, the job store, the running jobs' live
-// progress and the per-job broadcast for WatchJob.
+// progress and the per-job broadcast for WatchJob. Every job belongs to the tenant that
+// submitted it (bearer_auth.h): another tenant's job is NOT_FOUND on every method, exactly
+// as an unknown one, and ListJobs and request_id deduplication see only the caller's jobs.
 #pragma once
 
 #include <atomic>
@@ -10,14 +12,24 @@
 #include "server/service/job_events.h"
 #include "server/service/job_store.h"
 #include "server/service/running_jobs.h"
+#include "server/service/tenant_quotas.h"
+#include "server/service/tenant_tokens.h"
 
 namespace luxbound::service {
+
+// What the service runs on. `tokens` null: single-tenant mode (every job is tenant "").
+struct ServiceContext {
+  JobStore* store;
+  JobEvents* events;
+  RunningJobs* running;
+  const TenantTokens* tokens;
+  TenantQuotas quotas;
+};
 
 class LightingAnalysisService final : public luxbound::v1::LightingAnalysis::Service {
  public:
   // `on_queued` is called after every newly stored job (it wakes a worker).
-  LightingAnalysisService(JobStore* store, JobEvents* events, RunningJobs* running,
-                          std::function<void()> on_queued);
+  LightingAnalysisService(const ServiceContext& context, std::function<void()> on_queued);
 
   // From now on SubmitJob answers UNAVAILABLE; the other methods keep working.
   void start_draining() { draining_ = true; }
@@ -47,8 +59,15 @@ class LightingAnalysisService final : public luxbound::v1::LightingAnalysis::Ser
  private:
   // The stored job with the live progress of a running one.
   luxbound::v1::Job view(const JobRecord& record);
+  // The job of a request's `name` if it belongs to the caller; otherwise the status to
+  // answer: INVALID_ARGUMENT for a malformed name, UNAUTHENTICATED, or NOT_FOUND for an
+  // unknown job and for another tenant's alike.
+  absl::StatusOr<JobRecord> caller_job(const grpc::ServerContext& context, const std::string& name,
+                                       grpc::Status* error);
 
   JobStore* store_;
+  const TenantTokens* tokens_;
+  TenantQuotas quotas_;
   JobEvents* events_;
   RunningJobs* running_;
   std::function<void()> on_queued_;

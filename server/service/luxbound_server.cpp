@@ -10,8 +10,10 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "server/service/bearer_auth.h"
 #include "server/service/job_id.h"
 #include "server/service/logging.h"
+#include "server/service/server_credentials.h"
 #include "server/service/service_limits.h"
 #include "spdlog/spdlog.h"
 
@@ -22,7 +24,7 @@ constexpr const char* kServiceName = "luxbound.v1.LightingAnalysis";
 
 // Server reflection on or off for this server. Linking grpc++_reflection registers its
 // plugin for every server of the process at static initialisation; this option takes it
-// out again (--no-reflection) or makes sure it is there.
+// out again (the default) or makes sure it is there (--reflection).
 class ReflectionOption final : public grpc::ServerBuilderOption {
  public:
   explicit ReflectionOption(bool enabled) : enabled_(enabled) {}
@@ -63,7 +65,7 @@ absl::Status check(const ServerOptions& options) {
   if (options.retention < absl::ZeroDuration() || options.shutdown_grace < absl::ZeroDuration()) {
     return absl::InvalidArgumentError("retention and shutdown grace must be >= 0");
   }
-  return absl::OkStatus();
+  return check_quotas(options.quotas);
 }
 
 void log_recovery(const Recovery& recovery) {
@@ -105,6 +107,16 @@ absl::StatusOr<std::unique_ptr<LuxboundServer>> LuxboundServer::start(
   std::unique_ptr<LuxboundServer> server(new LuxboundServer());
   LuxboundServer* self = server.get();
   server->options_ = options;
+  std::shared_ptr<grpc::AuthMetadataProcessor> processor;
+  if (!options.tokens_file.empty()) {
+    absl::StatusOr<std::unique_ptr<TenantTokens>> tokens = TenantTokens::load(options.tokens_file);
+    if (!tokens.ok()) return tokens.status();
+    server->tokens_ = *std::move(tokens);
+    processor = std::make_shared<BearerAuthProcessor>(server->tokens_.get());
+  }
+  absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> credentials =
+      server_credentials(options, *host, processor);
+  if (!credentials.ok()) return credentials.status();
   absl::StatusOr<std::unique_ptr<SqliteJobStore>> store = SqliteJobStore::open(options.data_dir);
   if (!store.ok()) return store.status();
   server->store_ = *std::move(store);
@@ -115,7 +127,9 @@ absl::StatusOr<std::unique_ptr<LuxboundServer>> LuxboundServer::start(
   log_recovery(*recovery);
 
   server->service_ = std::make_unique<LightingAnalysisService>(
-      server->store_.get(), &server->events_, &server->running_, [self] { self->pool_->notify(); });
+      ServiceContext{server->store_.get(), &server->events_, &server->running_,
+                     server->tokens_.get(), options.quotas},
+      [self] { self->pool_->notify(); });
   server->pool_ =
       std::make_unique<WorkerPool>(JobRunnerContext{server->store_.get(), &server->events_,
                                                     &server->running_, options.threads_per_job},
@@ -124,7 +138,7 @@ absl::StatusOr<std::unique_ptr<LuxboundServer>> LuxboundServer::start(
 
   grpc::EnableDefaultHealthCheckService(true);
   grpc::ServerBuilder builder;
-  builder.AddListeningPort(options.listen, grpc::InsecureServerCredentials(), &server->port_);
+  builder.AddListeningPort(options.listen, *credentials, &server->port_);
   builder.RegisterService(server->service_.get());
   builder.SetMaxReceiveMessageSize(static_cast<int>(options.max_message_bytes));
   builder.SetMaxSendMessageSize(static_cast<int>(options.max_message_bytes));
@@ -144,10 +158,22 @@ absl::StatusOr<std::unique_ptr<LuxboundServer>> LuxboundServer::start(
     health->SetServingStatus(kServiceName, true);
     health->SetServingStatus(true);
   }
-  spdlog::info("serving on {} (data {}, {} worker(s) x {} thread(s), reflection {})",
-               server->address_, options.data_dir, options.workers, options.threads_per_job,
-               options.reflection ? "on" : "off");
+  if (server->tokens_ != nullptr) {
+    server->token_watcher_ = std::make_unique<TokenFileWatcher>(server->tokens_.get());
+  }
+  const std::string auth =
+      server->tokens_ == nullptr
+          ? std::string("single-tenant: no authentication (no --tokens)")
+          : absl::StrCat("bearer tokens from ", options.tokens_file, " (", server->tokens_->size(),
+                         " token(s)), a tenant per token");
+  spdlog::info("serving on {} ({}; {}; data {}, {} worker(s) x {} thread(s), reflection {})",
+               server->address_, transport_name(options), auth, options.data_dir, options.workers,
+               options.threads_per_job, options.reflection ? "on" : "off");
   return server;
+}
+
+void LuxboundServer::reload_tokens() {
+  if (tokens_ != nullptr) reload_and_log(*tokens_, "SIGHUP");
 }
 
 LuxboundServer::~LuxboundServer() {
@@ -164,6 +190,7 @@ void LuxboundServer::shutdown() {
     }
     pool_->drain(absl::Now() + options_.shutdown_grace);
     sweeper_->stop();
+    if (token_watcher_ != nullptr) token_watcher_->stop();
     events_.close();
     server_->Shutdown(absl::ToChronoTime(absl::Now() + kRpcShutdownGrace));
     server_->Wait();

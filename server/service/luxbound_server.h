@@ -1,5 +1,6 @@
 // A running luxbound server: the job store, the worker pool, the retention sweeper and the
-// gRPC server (LightingAnalysis, health, reflection), assembled and torn down in order.
+// gRPC server (LightingAnalysis, health, reflection) with its transport security and token
+// check, assembled and torn down in order.
 // luxbound-server's main() and the in-process tests both use it.
 #pragma once
 
@@ -16,6 +17,8 @@
 #include "server/service/running_jobs.h"
 #include "server/service/server_options.h"
 #include "server/service/sqlite_job_store.h"
+#include "server/service/tenant_tokens.h"
+#include "server/service/token_file_watcher.h"
 #include "server/service/worker_pool.h"
 
 namespace luxbound::service {
@@ -33,6 +36,9 @@ class LuxboundServer {
   const std::string& address() const { return address_; }
   int port() const { return port_; }
 
+  // Reads the tokens file again (SIGHUP); logs the outcome. No-op without --tokens.
+  void reload_tokens();
+
   // Graceful stop, at most once: health NOT_SERVING and SubmitJob UNAVAILABLE at once;
   // running jobs get options.shutdown_grace to finish, then are stopped at their next
   // refinement round and re-queued in the store; watch streams end (UNAVAILABLE if their job
@@ -46,6 +52,8 @@ class LuxboundServer {
   std::string address_;
   int port_ = 0;
   std::unique_ptr<SqliteJobStore> store_;
+  std::unique_ptr<TenantTokens> tokens_;  // null: single-tenant mode
+  std::unique_ptr<TokenFileWatcher> token_watcher_;
   JobEvents events_;
   RunningJobs running_;
   std::unique_ptr<LightingAnalysisService> service_;

@@ -7,6 +7,7 @@
 
 #include "absl/time/time.h"
 #include "server/service/service_limits.h"
+#include "server/service/tenant_quotas.h"
 
 namespace luxbound::service {
 
@@ -23,8 +24,17 @@ struct ServerOptions {
   int64_t max_message_bytes = kDefaultMaxMessageBytes;
   // Finished jobs are deleted this long after they ended; zero keeps them forever.
   absl::Duration retention = absl::Hours(168);
-  // gRPC server reflection (for grpcurl and the like).
-  bool reflection = true;
+  // gRPC server reflection (for grpcurl and the like); off unless asked for.
+  bool reflection = false;
+  // TLS: PEM certificate chain and private key (both or neither). With tls_client_ca,
+  // mutual TLS: clients need a certificate signed by that CA (PEM).
+  std::string tls_cert, tls_key, tls_client_ca;
+  // Plaintext on a non-loopback address (refused without it).
+  bool insecure = false;
+  // The tokens file (tenant + SHA-256 per line, tenant_tokens.h); empty: single-tenant mode,
+  // no authentication.
+  std::string tokens_file;
+  TenantQuotas quotas;
   // On shutdown, running jobs may finish for this long before they are stopped and
   // re-queued.
   absl::Duration shutdown_grace = absl::Seconds(20);

@@ -45,6 +45,12 @@ inline constexpr absl::Duration kWatchStoreRefresh = absl::Seconds(5);
 // Finished jobs past the retention are deleted by a sweep this often.
 inline constexpr absl::Duration kRetentionSweepInterval = absl::Minutes(1);
 
+// The tokens file is checked for changes this often (SIGHUP reloads at once).
+inline constexpr absl::Duration kTokenFilePollInterval = absl::Seconds(1);
+
+// Error messages quote at most this many bytes of a client's input.
+inline constexpr size_t kMaxEchoedInputBytes = 64;
+
 // After draining, in-flight RPCs get this long before gRPC cancels them.
 inline constexpr absl::Duration kRpcShutdownGrace = absl::Seconds(2);
 

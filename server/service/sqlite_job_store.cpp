@@ -17,18 +17,18 @@ namespace {
 
 using luxbound::v1::Job;
 
-// 2 added job_data.solution (the leaf elements for maps).
-constexpr int kSchemaVersion = 2;
+// 2 added job_data.solution (the leaf elements for maps); 3 added jobs.tenant (request_id
+// unique per tenant) and jobs.stored_bytes (for the per-tenant storage quota).
+constexpr int kSchemaVersion = 3;
 
-// The metadata lives in `jobs`; the large blobs in `job_data`, so that listing and polling
-// never read them. auto_vacuum must be set before the first table exists.
-constexpr const char* kSchema = R"sql(
-PRAGMA auto_vacuum = INCREMENTAL;
-CREATE TABLE IF NOT EXISTS jobs (
+// The jobs table under `name` (the migration builds it beside the old one).
+std::string jobs_table(std::string_view name) {
+  return absl::StrCat("CREATE TABLE IF NOT EXISTS ", std::string(name), R"sql( (
   seq INTEGER PRIMARY KEY AUTOINCREMENT,
   id TEXT NOT NULL UNIQUE,
+  tenant TEXT NOT NULL DEFAULT '',
   state TEXT NOT NULL CHECK (state IN ('QUEUED', 'RUNNING', 'SUCCEEDED', 'FAILED', 'CANCELLED')),
-  request_id TEXT UNIQUE,
+  request_id TEXT,
   fingerprint TEXT NOT NULL,
   scene_name TEXT NOT NULL,
   targets_summary BLOB NOT NULL,
@@ -40,10 +40,19 @@ CREATE TABLE IF NOT EXISTS jobs (
   end_us INTEGER,
   attempts INTEGER NOT NULL DEFAULT 0,
   crash_requeues INTEGER NOT NULL DEFAULT 0,
-  cancel_requested INTEGER NOT NULL DEFAULT 0
+  cancel_requested INTEGER NOT NULL DEFAULT 0,
+  stored_bytes INTEGER NOT NULL DEFAULT 0,
+  UNIQUE (tenant, request_id)
 );
+)sql");
+}
+
+// The metadata lives in `jobs`; the large blobs in `job_data`, so that listing and polling
+// never read them. auto_vacuum must be set before the first table exists.
+constexpr const char* kSchemaRest = R"sql(
 CREATE INDEX IF NOT EXISTS jobs_by_state ON jobs (state, seq);
 CREATE INDEX IF NOT EXISTS jobs_by_end ON jobs (end_us) WHERE end_us IS NOT NULL;
+CREATE INDEX IF NOT EXISTS jobs_by_tenant ON jobs (tenant, state, seq);
 CREATE TABLE IF NOT EXISTS job_data (
   seq INTEGER PRIMARY KEY REFERENCES jobs (seq) ON DELETE CASCADE,
   scene BLOB NOT NULL,
@@ -56,7 +65,7 @@ CREATE TABLE IF NOT EXISTS job_data (
 constexpr const char* kColumns =
     "seq, id, state, request_id, fingerprint, scene_name, targets_summary, progress, "
     "error_code, error_message, create_us, start_us, end_us, attempts, crash_requeues, "
-    "cancel_requested";
+    "cancel_requested, tenant";
 
 constexpr const char* kTerminalStates = "('SUCCEEDED', 'FAILED', 'CANCELLED')";
 
@@ -95,11 +104,8 @@ absl::StatusOr<JobRecord> read_record(const SqliteStatement& row) {
   r.attempts = static_cast<int>(row.column_int64(13));
   r.crash_requeues = static_cast<int>(row.column_int64(14));
   r.cancel_requested = row.column_int64(15) != 0;
+  r.tenant = row.column_bytes(16);
   return r;
-}
-
-absl::Status not_found(std::string_view id) {
-  return absl::NotFoundError(absl::StrCat(job_name(id), " not found"));
 }
 
 absl::Status wrong_state(std::string_view id, JobState state, std::string_view needed) {
@@ -136,24 +142,66 @@ absl::Status add_solution_column(SqliteDatabase& db) {
   return db.exec("ALTER TABLE job_data ADD COLUMN solution BLOB");
 }
 
+absl::StatusOr<int64_t> single_int(SqliteDatabase& db, std::string_view sql) {
+  absl::StatusOr<SqliteStatement> stmt = db.prepare(sql);
+  if (!stmt.ok()) return stmt.status();
+  absl::StatusOr<bool> row = stmt->step();
+  if (!row.ok()) return row.status();
+  return *row ? stmt->column_int64(0) : 0;
+}
+
+// Versions 1 and 2 have request_id UNIQUE across everyone and no tenant: SQLite cannot
+// change a constraint in place, so the table is rebuilt (SQLite's documented 12-step
+// procedure, with foreign keys off so that dropping the old table keeps job_data). Every
+// existing job belongs to the single tenant ''.
+absl::Status add_tenants(SqliteDatabase& db) {
+  if (absl::Status s = db.exec("PRAGMA foreign_keys = OFF"); !s.ok()) return s;
+  absl::StatusOr<SqliteTransaction> txn = SqliteTransaction::begin(db);
+  if (!txn.ok()) return txn.status();
+  const std::string copy = absl::StrCat(
+      "INSERT INTO jobs_v3 (seq, id, tenant, state, request_id, fingerprint, scene_name, "
+      "targets_summary, progress, error_code, error_message, create_us, start_us, end_us, "
+      "attempts, crash_requeues, cancel_requested, stored_bytes) "
+      "SELECT seq, id, '', state, request_id, fingerprint, scene_name, targets_summary, "
+      "progress, error_code, error_message, create_us, start_us, end_us, attempts, "
+      "crash_requeues, cancel_requested, "
+      "COALESCE((SELECT length(scene) + length(targets) + COALESCE(length(result), 0) + "
+      "COALESCE(length(solution), 0) FROM job_data d WHERE d.seq = jobs.seq), 0) FROM jobs");
+  for (const std::string& sql : {jobs_table("jobs_v3"), copy, std::string("DROP TABLE jobs"),
+                                 std::string("ALTER TABLE jobs_v3 RENAME TO jobs")}) {
+    if (absl::Status s = db.exec(sql.c_str()); !s.ok()) return s;
+  }
+  absl::StatusOr<int64_t> broken = single_int(db, "SELECT COUNT(*) FROM pragma_foreign_key_check");
+  if (!broken.ok()) return broken.status();
+  if (*broken != 0) {
+    return absl::InternalError("job store: the tenant migration broke foreign keys; rolled back");
+  }
+  return txn->commit();
+}
+
 absl::Status configure(SqliteDatabase& db) {
   // WAL: readers do not block the writer. synchronous=FULL: a commit is on disk before
   // it returns, so an acknowledged job survives power loss too, not only kill -9.
-  for (const char* pragma : {"PRAGMA journal_mode = WAL", "PRAGMA synchronous = FULL",
-                             "PRAGMA busy_timeout = 10000", "PRAGMA foreign_keys = ON"}) {
+  for (const char* pragma :
+       {"PRAGMA journal_mode = WAL", "PRAGMA synchronous = FULL", "PRAGMA busy_timeout = 10000"}) {
     if (absl::Status s = db.exec(pragma); !s.ok()) return s;
   }
-  absl::StatusOr<SqliteStatement> version = db.prepare("PRAGMA user_version");
-  if (!version.ok()) return version.status();
-  absl::StatusOr<bool> row = version->step();
-  if (!row.ok()) return row.status();
-  const int64_t current = *row ? version->column_int64(0) : 0;
-  if (current > kSchemaVersion) {
+  absl::StatusOr<int64_t> current = single_int(db, "PRAGMA user_version");
+  if (!current.ok()) return current.status();
+  if (*current > kSchemaVersion) {
     return absl::FailedPreconditionError(absl::StrCat(
-        "job store schema version ", current, " is newer than this server's ", kSchemaVersion));
+        "job store schema version ", *current, " is newer than this server's ", kSchemaVersion));
   }
-  if (absl::Status s = db.exec(kSchema); !s.ok()) return s;
+  // auto_vacuum takes effect only before the first table exists (a no-op later).
+  if (absl::Status s = db.exec("PRAGMA auto_vacuum = INCREMENTAL"); !s.ok()) return s;
+  if (*current > 0 && *current < 3) {
+    if (absl::Status s = add_solution_column(db); !s.ok()) return s;
+    if (absl::Status s = add_tenants(db); !s.ok()) return s;
+  }
+  if (absl::Status s = db.exec(jobs_table("jobs").c_str()); !s.ok()) return s;
+  if (absl::Status s = db.exec(kSchemaRest); !s.ok()) return s;
   if (absl::Status s = add_solution_column(db); !s.ok()) return s;
+  if (absl::Status s = db.exec("PRAGMA foreign_keys = ON"); !s.ok()) return s;
   return db.exec(absl::StrCat("PRAGMA user_version = ", kSchemaVersion).c_str());
 }
 
@@ -189,7 +237,7 @@ absl::StatusOr<JobRecord> SqliteJobStore::get_locked(std::string_view id) {
   stmt->bind_text(1, id);
   absl::StatusOr<bool> row = stmt->step();
   if (!row.ok()) return row.status();
-  if (!*row) return not_found(id);
+  if (!*row) return job_not_found(id);
   return read_record(*stmt);
 }
 
@@ -214,16 +262,50 @@ absl::Status SqliteJobStore::set_state_locked(std::string_view id, JobState from
   return wrong_state(id, job->state, absl::StrCat("expected ", state_text(from)));
 }
 
+absl::Status SqliteJobStore::admit_locked(std::string_view tenant, const Admission& admission,
+                                          int64_t new_bytes) {
+  if (admission.max_active_jobs > 0) {
+    absl::StatusOr<SqliteStatement> count = db_.prepare(
+        "SELECT COUNT(*) FROM jobs WHERE tenant = ?1 AND state IN ('QUEUED', 'RUNNING')");
+    if (!count.ok()) return count.status();
+    count->bind_text(1, tenant);
+    absl::StatusOr<bool> row = count->step();
+    if (!row.ok()) return row.status();
+    const int64_t active = *row ? count->column_int64(0) : 0;
+    if (active >= admission.max_active_jobs) {
+      return absl::ResourceExhaustedError(absl::StrCat(
+          "quota tenant-max-active-jobs = ", admission.max_active_jobs, " reached: ", active,
+          " jobs are QUEUED or RUNNING; wait for them to finish or cancel some"));
+    }
+  }
+  if (admission.max_stored_bytes > 0) {
+    absl::StatusOr<SqliteStatement> sum =
+        db_.prepare("SELECT COALESCE(SUM(stored_bytes), 0) FROM jobs WHERE tenant = ?1");
+    if (!sum.ok()) return sum.status();
+    sum->bind_text(1, tenant);
+    absl::StatusOr<bool> row = sum->step();
+    if (!row.ok()) return row.status();
+    const int64_t stored = *row ? sum->column_int64(0) : 0;
+    if (stored + new_bytes > admission.max_stored_bytes) {
+      return absl::ResourceExhaustedError(absl::StrCat(
+          "quota tenant-max-stored-bytes = ", admission.max_stored_bytes, " reached: ", stored,
+          " bytes are stored and this job needs ", new_bytes, "; delete finished jobs"));
+    }
+  }
+  return absl::OkStatus();
+}
+
 absl::StatusOr<CreatedJob> SqliteJobStore::create(const NewJob& job) {
   std::lock_guard lock(mu_);
   if (absl::Status s = durable_locked(true); !s.ok()) return s;
   absl::StatusOr<SqliteTransaction> txn = SqliteTransaction::begin(db_);
   if (!txn.ok()) return txn.status();
   if (!job.request_id.empty()) {
-    absl::StatusOr<SqliteStatement> find =
-        db_.prepare(absl::StrCat("SELECT ", kColumns, " FROM jobs WHERE request_id = ?1"));
+    absl::StatusOr<SqliteStatement> find = db_.prepare(
+        absl::StrCat("SELECT ", kColumns, " FROM jobs WHERE tenant = ?1 AND request_id = ?2"));
     if (!find.ok()) return find.status();
-    find->bind_text(1, job.request_id);
+    find->bind_text(1, job.tenant);
+    find->bind_text(2, job.request_id);
     absl::StatusOr<bool> row = find->step();
     if (!row.ok()) return row.status();
     if (*row) {
@@ -237,6 +319,9 @@ absl::StatusOr<CreatedJob> SqliteJobStore::create(const NewJob& job) {
       return CreatedJob{*std::move(earlier), false};
     }
   }
+  const int64_t input_bytes =
+      static_cast<int64_t>(job.input.scene.size() + job.input.targets.size());
+  if (absl::Status s = admit_locked(job.tenant, job.admission, input_bytes); !s.ok()) return s;
   std::string summary;
   job.targets_summary.SerializeToString(&summary);
   JobRecord record;
@@ -245,7 +330,8 @@ absl::StatusOr<CreatedJob> SqliteJobStore::create(const NewJob& job) {
     record.id = new_job_id();
     absl::StatusOr<SqliteStatement> insert = db_.prepare(
         "INSERT INTO jobs (id, state, request_id, fingerprint, scene_name, targets_summary, "
-        "create_us) VALUES (?1, 'QUEUED', ?2, ?3, ?4, ?5, ?6) RETURNING seq");
+        "create_us, tenant, stored_bytes) VALUES (?1, 'QUEUED', ?2, ?3, ?4, ?5, ?6, ?7, ?8) "
+        "RETURNING seq");
     if (!insert.ok()) return insert.status();
     insert->bind_text(1, record.id);
     insert->bind_text_or_null(2, job.request_id);
@@ -253,6 +339,8 @@ absl::StatusOr<CreatedJob> SqliteJobStore::create(const NewJob& job) {
     insert->bind_text(4, job.scene_name);
     insert->bind_blob(5, summary);
     insert->bind_int64(6, absl::ToUnixMicros(job.create_time));
+    insert->bind_text(7, job.tenant);
+    insert->bind_int64(8, input_bytes);
     absl::StatusOr<bool> row = insert->step();
     if (row.ok() && *row) {
       record.position = insert->column_int64(0);
@@ -273,6 +361,7 @@ absl::StatusOr<CreatedJob> SqliteJobStore::create(const NewJob& job) {
   if (absl::Status s = txn->commit(); !s.ok()) return s;
 
   record.state = Job::QUEUED;
+  record.tenant = job.tenant;
   record.request_id = job.request_id;
   record.fingerprint = job.fingerprint;
   record.scene_name = job.scene_name;
@@ -294,7 +383,7 @@ absl::StatusOr<JobInput> SqliteJobStore::get_input(std::string_view id) {
   stmt->bind_text(1, id);
   absl::StatusOr<bool> row = stmt->step();
   if (!row.ok()) return row.status();
-  if (!*row) return not_found(id);
+  if (!*row) return job_not_found(id);
   return JobInput{stmt->column_bytes(0), stmt->column_bytes(1)};
 }
 
@@ -308,7 +397,7 @@ absl::StatusOr<std::optional<std::string>> SqliteJobStore::succeeded_job_data(
   stmt->bind_text(1, id);
   absl::StatusOr<bool> row = stmt->step();
   if (!row.ok()) return row.status();
-  if (!*row) return not_found(id);
+  if (!*row) return job_not_found(id);
   JobState state = Job::STATE_UNSPECIFIED;
   Job::State_Parse(stmt->column_bytes(0), &state);
   if (state != Job::SUCCEEDED) return wrong_state(id, state, why);
@@ -336,11 +425,11 @@ absl::StatusOr<std::string> SqliteJobStore::get_solution(std::string_view id) {
 }
 
 absl::StatusOr<JobPage> SqliteJobStore::list(const ListQuery& query) {
-  std::string sql = absl::StrCat("SELECT ", kColumns, " FROM jobs WHERE seq > ?1");
+  std::string sql = absl::StrCat("SELECT ", kColumns, " FROM jobs WHERE seq > ?1 AND tenant = ?3");
   if (!query.states.empty()) {
     std::vector<std::string> placeholders;
     for (size_t i = 0; i < query.states.size(); ++i)
-      placeholders.push_back(absl::StrCat("?", i + 3));
+      placeholders.push_back(absl::StrCat("?", i + 4));
     absl::StrAppend(&sql, " AND state IN (", absl::StrJoin(placeholders, ", "), ")");
   }
   absl::StrAppend(&sql, " ORDER BY seq LIMIT ?2");
@@ -349,8 +438,9 @@ absl::StatusOr<JobPage> SqliteJobStore::list(const ListQuery& query) {
   if (!stmt.ok()) return stmt.status();
   stmt->bind_int64(1, query.after_position);
   stmt->bind_int64(2, int64_t{query.limit} + 1);  // one more tells whether a next page exists
+  stmt->bind_text(3, query.tenant);
   for (size_t i = 0; i < query.states.size(); ++i) {
-    stmt->bind_text(static_cast<int>(i) + 3, state_text(query.states[i]));
+    stmt->bind_text(static_cast<int>(i) + 4, state_text(query.states[i]));
   }
   JobPage page;
   for (;;) {
@@ -422,7 +512,8 @@ absl::Status SqliteJobStore::finish(std::string_view id, const JobOutcome& outco
   if (!txn.ok()) return txn.status();
   absl::StatusOr<SqliteStatement> stmt = db_.prepare(
       "UPDATE jobs SET state = ?1, progress = COALESCE(?2, progress), error_code = ?3, "
-      "error_message = ?4, end_us = ?5 WHERE id = ?6 AND state = 'RUNNING' RETURNING seq");
+      "error_message = ?4, end_us = ?5, stored_bytes = stored_bytes + ?7 "
+      "WHERE id = ?6 AND state = 'RUNNING' RETURNING seq");
   if (!stmt.ok()) return stmt.status();
   stmt->bind_text(1, state_text(outcome.state));
   if (outcome.progress) {
@@ -435,6 +526,9 @@ absl::Status SqliteJobStore::finish(std::string_view id, const JobOutcome& outco
   stmt->bind_text(4, failed ? std::string(outcome.error.message()) : std::string());
   stmt->bind_int64(5, absl::ToUnixMicros(outcome.end_time));
   stmt->bind_text(6, id);
+  stmt->bind_int64(7, outcome.state == Job::SUCCEEDED
+                          ? static_cast<int64_t>(outcome.result.size() + outcome.solution.size())
+                          : 0);
   absl::StatusOr<bool> row = stmt->step();
   if (!row.ok()) return row.status();
   if (!*row) {

@@ -52,6 +52,8 @@ class SqliteJobStore final : public JobStore {
                                                                 std::string_view why);
   // Callers hold mu_.
   absl::StatusOr<JobRecord> get_locked(std::string_view id);
+  // RESOURCE_EXHAUSTED if one more job of `new_bytes` would exceed `admission`.
+  absl::Status admit_locked(std::string_view tenant, const Admission& admission, int64_t new_bytes);
   absl::Status set_state_locked(std::string_view id, JobState from, JobState to);
   // Sets PRAGMA synchronous (FULL or NORMAL) for the next transactions.
   absl::Status durable_locked(bool full);
