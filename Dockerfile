@@ -1,7 +1,13 @@
 # luxbound: the gRPC lighting-analysis server (luxbound-server) and its CLI (luxbound).
 #
 #   docker build -t luxbound .
-#   docker run -p 50051:50051 -v luxbound-data:/var/lib/luxbound luxbound
+#   sh deploy/make-dev-secrets.sh            # or bring your own certificate and tokens
+#   docker run -p 50051:50051 -v luxbound-data:/var/lib/luxbound \
+#     -v "$PWD/deploy/secrets/tls:/etc/luxbound/tls:ro" \
+#     -v "$PWD/deploy/secrets/tokens:/etc/luxbound/tokens:ro" luxbound
+#
+# Secure by default: TLS with the mounted certificate and bearer tokens from the mounted
+# tokens file; without them the server does not start.
 #
 # Stage 1 installs exactly deploy/debian-build-packages.txt (the list `make deps` installs),
 # builds in Release and runs the test suite; stage 2 is debian:12-slim with the runtime
@@ -77,8 +83,15 @@ WORKDIR /var/lib/luxbound
 VOLUME ["/var/lib/luxbound"]
 EXPOSE 50051
 
+# The health service needs no token; TLS checks the certificate against the mounted CA
+# (its names must include localhost, as make-dev-secrets.sh makes it).
 HEALTHCHECK --interval=30s --timeout=5s --start-period=15s --retries=3 \
-  CMD ["luxbound", "health", "--server", "127.0.0.1:50051"]
+  CMD ["luxbound", "health", "--server", "localhost:50051", "--tls-ca", "/etc/luxbound/tls/ca.crt"]
 
-# More flags (or --config FILE) may follow `docker run IMAGE`; see deploy/server-config.toml.
-ENTRYPOINT ["luxbound-server", "--listen", "0.0.0.0:50051", "--data-dir", "/var/lib/luxbound"]
+# TLS (/etc/luxbound/tls: tls.crt, tls.key, ca.crt) and bearer tokens
+# (/etc/luxbound/tokens/tokens), both mounted. More flags (or --config FILE) may follow
+# `docker run IMAGE`, e.g. --tls-client-ca /etc/luxbound/tls/ca.crt for mutual TLS; see
+# deploy/server-config.toml and deploy/README.md.
+ENTRYPOINT ["luxbound-server", "--listen", "0.0.0.0:50051", "--data-dir", "/var/lib/luxbound", \
+            "--tls-cert", "/etc/luxbound/tls/tls.crt", "--tls-key", "/etc/luxbound/tls/tls.key", \
+            "--tokens", "/etc/luxbound/tokens/tokens"]

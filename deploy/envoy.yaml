@@ -1,5 +1,8 @@
 # Envoy (v3 API) in front of luxbound-server, as deploy/compose.yaml runs it: browsers speak
-# gRPC-Web to :8080 (the grpc_web filter turns it into gRPC), other clients plain gRPC.
+# gRPC-Web to :8443 (the grpc_web filter turns it into gRPC), other clients gRPC, both over
+# TLS with the server's certificate (/etc/envoy/tls, deploy/secrets/tls in compose). Envoy
+# talks TLS to the server too, checking its certificate against ca.crt and the name
+# "server". The `authorization: Bearer` header passes through to the server, which checks it.
 #
 # Timeouts: WatchJob is a server stream that stays open for a whole job (minutes to hours)
 # and is silent between progress events, so the route timeout (15 s by default), the
@@ -9,9 +12,18 @@ static_resources:
   listeners:
     - name: luxbound_ingress
       address:
-        socket_address: { address: 0.0.0.0, port_value: 8080 }
+        socket_address: { address: 0.0.0.0, port_value: 8443 }
       filter_chains:
-        - filters:
+        - transport_socket:
+            name: envoy.transport_sockets.tls
+            typed_config:
+              "@type": type.googleapis.com/envoy.extensions.transport_sockets.tls.v3.DownstreamTlsContext
+              common_tls_context:
+                alpn_protocols: ["h2", "http/1.1"]
+                tls_certificates:
+                  - certificate_chain: { filename: /etc/envoy/tls/tls.crt }
+                    private_key: { filename: /etc/envoy/tls/tls.key }
+          filters:
             - name: envoy.filters.network.http_connection_manager
               typed_config:
                 "@type": type.googleapis.com/envoy.extensions.filters.network.http_connection_manager.v3.HttpConnectionManager
@@ -69,7 +81,21 @@ static_resources:
           "@type": type.googleapis.com/envoy.extensions.upstreams.http.v3.HttpProtocolOptions
           explicit_http_config:
             http2_protocol_options: {}
-      # The server's grpc.health.v1.Health: NOT_SERVING while it drains takes it out.
+      # TLS to the server, which listens with TLS only.
+      transport_socket:
+        name: envoy.transport_sockets.tls
+        typed_config:
+          "@type": type.googleapis.com/envoy.extensions.transport_sockets.tls.v3.UpstreamTlsContext
+          sni: server
+          common_tls_context:
+            alpn_protocols: ["h2"]
+            validation_context:
+              trusted_ca: { filename: /etc/envoy/tls/ca.crt }
+              match_typed_subject_alt_names:
+                - san_type: DNS
+                  matcher: { exact: server }
+      # The server's grpc.health.v1.Health (open without a token): NOT_SERVING while it
+      # drains takes it out.
       health_checks:
         - timeout: 2s
           interval: 10s

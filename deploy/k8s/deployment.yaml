@@ -1,4 +1,6 @@
-# luxbound-server. Exactly one replica: the SQLite job store lives on a ReadWriteOnce
+# luxbound-server, secure by default: TLS with the Secret luxbound-tls (tls.crt, tls.key,
+# ca.crt) and bearer tokens from the Secret luxbound-tokens (key `tokens`); the pod does not
+# start until both exist (deploy/README.md shows how to make them). Exactly one replica: the SQLite job store lives on a ReadWriteOnce
 # volume and must have a single writer. Scaling out needs the PostgreSQL job store (future
 # work, see deploy/README.md).
 apiVersion: apps/v1
@@ -37,27 +39,36 @@ spec:
         - name: server
           image: luxbound:latest  # built from the top-level Dockerfile; push it to your registry
           imagePullPolicy: IfNotPresent
-          args: ["--config", "/etc/luxbound/server.toml"]
+          # The image's entrypoint adds --listen 0.0.0.0:50051, --data-dir, --tls-cert
+          # /etc/luxbound/tls/tls.crt, --tls-key /etc/luxbound/tls/tls.key and --tokens
+          # /etc/luxbound/tokens/tokens.
+          args: ["--config", "/etc/luxbound/config/server.toml"]
           ports:
             - name: grpc
               containerPort: 50051
           env:
             - name: TMPDIR  # SQLite's temporary files, on the emptyDir below
               value: /tmp
-          # The gRPC health service (grpc.health.v1.Health, overall status). Kubernetes 1.24+.
+          # The gRPC health service (open without a token). Kubernetes' own gRPC probes
+          # cannot speak TLS, so the probes run `luxbound health` in the container, which
+          # checks the server's certificate (its names include localhost) against ca.crt.
           startupProbe:
-            grpc:
-              port: 50051
+            exec:
+              command: ["luxbound", "health", "--server", "localhost:50051",
+                        "--tls-ca", "/etc/luxbound/tls/ca.crt"]
             periodSeconds: 2
             failureThreshold: 30
           readinessProbe:
-            grpc:
-              port: 50051
+            exec:
+              command: ["luxbound", "health", "--server", "localhost:50051",
+                        "--tls-ca", "/etc/luxbound/tls/ca.crt"]
             periodSeconds: 10
+            timeoutSeconds: 5
             failureThreshold: 1
           livenessProbe:
-            grpc:
-              port: 50051
+            exec:
+              command: ["luxbound", "health", "--server", "localhost:50051",
+                        "--tls-ca", "/etc/luxbound/tls/ca.crt"]
             periodSeconds: 20
             timeoutSeconds: 5
             failureThreshold: 3
@@ -79,7 +90,15 @@ spec:
             - name: data
               mountPath: /var/lib/luxbound
             - name: config
-              mountPath: /etc/luxbound
+              mountPath: /etc/luxbound/config
+              readOnly: true
+            - name: tls
+              mountPath: /etc/luxbound/tls
+              readOnly: true
+            # A directory mount (not subPath): a Secret update swaps the files in place, the
+            # server notices within a second and reloads the tokens.
+            - name: tokens
+              mountPath: /etc/luxbound/tokens
               readOnly: true
             - name: tmp
               mountPath: /tmp
@@ -92,3 +111,11 @@ spec:
             name: luxbound-server-config
         - name: tmp
           emptyDir: {}
+        - name: tls
+          secret:
+            secretName: luxbound-tls
+            defaultMode: 0440  # readable by the fsGroup (10001)
+        - name: tokens
+          secret:
+            secretName: luxbound-tokens
+            defaultMode: 0440

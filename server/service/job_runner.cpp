@@ -78,8 +78,7 @@ void run_job(ClaimedJob claimed, const JobRunnerContext& context) {
     entry->cancel = true;
   }
   const absl::Time start = record.start_time.value_or(absl::Now());
-  log->info("running: attempt {}, {} thread(s), scene \"{}\"", record.attempts,
-            context.threads_per_job, truncate_utf8(record.scene_name, kMaxLoggedNameBytes));
+  log->info("running: attempt {}, {} thread(s)", record.attempts, context.threads_per_job);
   context.events->publish(id, to_job(record));
 
   absl::StatusOr<luxbound::SolveResult> result = absl::UnknownError("not run");

@@ -53,7 +53,13 @@ void append_with_prefix(std::string_view prefix, std::vector<FieldViolation> fro
   }
 }
 
-grpc::Status invalid_request(const std::vector<FieldViolation>& violations) {
+// Violations may quote the client's input (an unknown id, say); each is cut to a bounded
+// length so that an answer never echoes an arbitrarily long input back.
+grpc::Status invalid_request(std::vector<FieldViolation> violations) {
+  for (FieldViolation& v : violations) {
+    v.field = truncate_utf8(v.field, kMaxViolationBytes);
+    v.description = truncate_utf8(v.description, kMaxViolationBytes);
+  }
   std::string message = absl::StrCat("invalid request: ", client::to_string(violations.front()));
   if (violations.size() > 1) {
     absl::StrAppend(&message, " (and ", violations.size() - 1, " more in the BadRequest details)");

@@ -48,8 +48,9 @@ inline constexpr absl::Duration kRetentionSweepInterval = absl::Minutes(1);
 // The tokens file is checked for changes this often (SIGHUP reloads at once).
 inline constexpr absl::Duration kTokenFilePollInterval = absl::Seconds(1);
 
-// Error messages quote at most this many bytes of a client's input.
-inline constexpr size_t kMaxEchoedInputBytes = 64;
+// A field violation's path and description are cut to this many bytes (they may quote the
+// client's input, such as an unknown id of any length).
+inline constexpr size_t kMaxViolationBytes = 1024;
 
 // After draining, in-flight RPCs get this long before gRPC cancels them.
 inline constexpr absl::Duration kRpcShutdownGrace = absl::Seconds(2);

@@ -57,3 +57,16 @@ target_compile_definitions(luxbound_service_cli_test
 add_dependencies(luxbound_service_cli_test luxbound luxbound-server)
 gtest_discover_tests(luxbound_service_cli_test DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 120 LABELS service)
+
+# End-to-end: TLS, mutual TLS, bearer tokens, tenants and quotas with the real binaries
+# (throwaway certificates from the openssl command).
+add_executable(luxbound_secure_cli_test luxbound_secure_cli_test.cpp)
+target_link_libraries(luxbound_secure_cli_test PRIVATE luxbound_flags GTest::gmock
+                                                       GTest::gtest_main absl::strings)
+target_include_directories(luxbound_secure_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(luxbound_secure_cli_test
+                           PRIVATE LUXBOUND_PATH="$<TARGET_FILE:luxbound>"
+                                   LUXBOUND_SERVER_PATH="$<TARGET_FILE:luxbound-server>")
+add_dependencies(luxbound_secure_cli_test luxbound luxbound-server)
+gtest_discover_tests(luxbound_secure_cli_test DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 180 LABELS service)

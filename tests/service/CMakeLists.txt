@@ -14,6 +14,13 @@ luxbound_service_test(eta_test eta_test.cpp)
 luxbound_service_test(job_events_test job_events_test.cpp)
 luxbound_service_test(job_id_test job_id_test.cpp)
 luxbound_service_test(lighting_analysis_service_test lighting_analysis_service_test.cpp)
+luxbound_service_test(lighting_analysis_service_tenants_test
+                      lighting_analysis_service_tenants_test.cpp)
+luxbound_service_test(tenant_tokens_test tenant_tokens_test.cpp)
+luxbound_service_test(token_hash_test token_hash_test.cpp)
+luxbound_service_test(bearer_auth_test bearer_auth_test.cpp)
+luxbound_service_test(tenant_quotas_test tenant_quotas_test.cpp)
+luxbound_service_test(server_credentials_test server_credentials_test.cpp)
 
 # End-to-end: runs the built luxbound-server (each test takes a few seconds).
 luxbound_service_test(luxbound_server_e2e_test luxbound_server_e2e_test.cpp TIMEOUT 120)

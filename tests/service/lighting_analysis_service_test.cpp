@@ -365,22 +365,42 @@ TEST_F(LightingAnalysisServiceTest, RequestsLargerThanGrpcsDefault4MiBAreAccepte
   EXPECT_EQ(wait_for_state(*stub_, job.name(), Job::SUCCEEDED).state(), Job::SUCCEEDED);
 }
 
-TEST_F(LightingAnalysisServiceTest, ReflectionListsTheServiceUnlessSwitchedOff) {
+TEST_F(LightingAnalysisServiceTest, ErrorsQuoteOnlyABoundedPrefixOfTheInput) {
+  luxbound::v1::Targets targets = testing::loose_targets();
+  targets.mutable_outputs()->add_points(std::string(100000, 'q'));  // no such point
+  Job job;
+  const grpc::Status status = testing::submit(*stub_, testing::tiny_scene(), targets, &job);
+  ASSERT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_LT(status.error_message().size(), 1200u);
+  const google::rpc::BadRequest bad = testing::bad_request_of(status);
+  ASSERT_EQ(bad.field_violations_size(), 1);
+  EXPECT_EQ(bad.field_violations(0).field(), "targets.outputs.points[0]");
+  EXPECT_LE(bad.field_violations(0).description().size(), 1024u + 3);
+  EXPECT_THAT(bad.field_violations(0).description(), HasSubstr("qqqq"));
+
+  luxbound::v1::GetJobRequest request;
+  request.set_name(std::string(100000, 'n'));
+  grpc::ClientContext context;
+  const grpc::Status get = stub_->GetJob(&context, request, &job);
+  EXPECT_EQ(get.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_LT(get.error_message().size(), 200u);
+}
+
+TEST_F(LightingAnalysisServiceTest, ReflectionIsOffUnlessAskedFor) {
   std::string response;
-  const grpc::Status status = testing::list_services_by_reflection(channel_, &response);
-  ASSERT_TRUE(status.ok()) << status.error_message();
-  EXPECT_THAT(response, HasSubstr("luxbound.v1.LightingAnalysis"));
+  EXPECT_EQ(testing::list_services_by_reflection(channel_, &response).error_code(),
+            grpc::StatusCode::UNIMPLEMENTED);
 
   ServerOptions options;
   options.listen = "127.0.0.1:0";
   options.data_dir = (dir_.path() / "other").string();
-  options.reflection = false;
+  options.reflection = true;
   absl::StatusOr<std::unique_ptr<LuxboundServer>> other = LuxboundServer::start(options);
   ASSERT_TRUE(other.ok()) << other.status();
-  EXPECT_EQ(
-      testing::list_services_by_reflection(testing::make_channel((*other)->address()), &response)
-          .error_code(),
-      grpc::StatusCode::UNIMPLEMENTED);
+  const grpc::Status status =
+      testing::list_services_by_reflection(testing::make_channel((*other)->address()), &response);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  EXPECT_THAT(response, HasSubstr("luxbound.v1.LightingAnalysis"));
 }
 
 TEST_F(LightingAnalysisServiceTest, AWatchEndsWhenItsClientCancels) {

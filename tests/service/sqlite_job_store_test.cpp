@@ -401,5 +401,180 @@ TEST(SqliteJobStore, AVersion1DatabaseGainsTheSolutionColumn) {
   EXPECT_EQ(*solution, "solution b");
 }
 
+NewJob tenant_job(const std::string& tenant, const std::string& scene,
+                  const std::string& request_id = "") {
+  NewJob job = new_job(scene, request_id);
+  job.tenant = tenant;
+  return job;
+}
+
+TEST(SqliteJobStore, RequestIdsAreDeduplicatedPerTenant) {
+  testing::TempDir dir;
+  auto store = open_store(dir);
+  absl::StatusOr<CreatedJob> a = store->create(tenant_job("acme", "a", "r1"));
+  absl::StatusOr<CreatedJob> b = store->create(tenant_job("globex", "b", "r1"));
+  ASSERT_TRUE(a.ok()) << a.status();
+  ASSERT_TRUE(b.ok()) << b.status();
+  EXPECT_TRUE(a->created);
+  EXPECT_TRUE(b->created);  // another tenant's request_id is no conflict
+  EXPECT_NE(a->job.id, b->job.id);
+  absl::StatusOr<CreatedJob> again = store->create(tenant_job("acme", "a", "r1"));
+  ASSERT_TRUE(again.ok());
+  EXPECT_FALSE(again->created);
+  EXPECT_EQ(again->job.id, a->job.id);
+  EXPECT_EQ(again->job.tenant, "acme");
+  EXPECT_EQ(store->create(tenant_job("globex", "other", "r1")).status().code(),
+            absl::StatusCode::kAlreadyExists);
+  absl::StatusOr<JobRecord> got = store->get(b->job.id);
+  ASSERT_TRUE(got.ok());
+  EXPECT_EQ(got->tenant, "globex");
+}
+
+TEST(SqliteJobStore, ListShowsOnlyTheTenantsJobs) {
+  testing::TempDir dir;
+  auto store = open_store(dir);
+  const std::string a1 = store->create(tenant_job("acme", "1"))->job.id;
+  const std::string g1 = store->create(tenant_job("globex", "2"))->job.id;
+  const std::string a2 = store->create(tenant_job("acme", "3"))->job.id;
+  const std::string single = create(*store, "4");  // tenant ""
+  ListQuery query;
+  query.tenant = "acme";
+  EXPECT_THAT(ids(*store->list(query)), ElementsAre(a1, a2));
+  query.tenant = "globex";
+  EXPECT_THAT(ids(*store->list(query)), ElementsAre(g1));
+  query.tenant = "";
+  EXPECT_THAT(ids(*store->list(query)), ElementsAre(single));
+  query.tenant = "nobody";
+  EXPECT_TRUE(store->list(query)->jobs.empty());
+}
+
+TEST(SqliteJobStore, AdmissionLimitsEachTenantsActiveJobsAndStoredBytes) {
+  testing::TempDir dir;
+  auto store = open_store(dir);
+  NewJob job = tenant_job("acme", "scene-1");
+  job.admission.max_active_jobs = 2;
+  ASSERT_TRUE(store->create(job).ok());
+  ASSERT_TRUE(store->create(job).ok());
+  absl::Status refused = store->create(job).status();
+  EXPECT_EQ(refused.code(), absl::StatusCode::kResourceExhausted);
+  EXPECT_THAT(refused.message(), HasSubstr("tenant-max-active-jobs = 2"));
+  NewJob other = job;
+  other.tenant = "globex";
+  EXPECT_TRUE(store->create(other).ok());
+  // A finished job no longer counts as active.
+  ASSERT_TRUE(store->claim_next(kT0).ok());
+  JobOutcome outcome;
+  outcome.result = std::string(1000, 'r');
+  outcome.end_time = kT0;
+  absl::StatusOr<std::optional<ClaimedJob>> claimed = store->claim_next(kT0);
+  ASSERT_TRUE(claimed.ok() && claimed->has_value());
+  ListQuery query;
+  query.tenant = "acme";
+  const std::vector<std::string> acme = ids(*store->list(query));
+  ASSERT_EQ(acme.size(), 2u);
+  ASSERT_TRUE(store->finish(acme[0], outcome).ok());
+  EXPECT_TRUE(store->create(job).ok());
+
+  // Stored bytes: each job's scene and targets ("scene-1", "targets of scene-1": 25 bytes),
+  // plus the finished one's 1000-byte result.
+  NewJob sized = tenant_job("acme", "scene-1");
+  sized.admission.max_stored_bytes = 3 * 25 + 1000 + 25;  // exactly one more fits
+  ASSERT_TRUE(store->create(sized).ok()) << "stored so far: 3 jobs and a result";
+  refused = store->create(sized).status();
+  EXPECT_EQ(refused.code(), absl::StatusCode::kResourceExhausted);
+  EXPECT_THAT(refused.message(), HasSubstr("tenant-max-stored-bytes = 1100"));
+  sized.tenant = "initech";
+  EXPECT_TRUE(store->create(sized).ok());
+}
+
+// A version 2 database (before tenants, request_id unique across everyone) is rebuilt at
+// start-up: its jobs keep everything and belong to the single tenant "", request_ids are
+// then per tenant, and the stored bytes are counted from job_data.
+TEST(SqliteJobStore, AVersion2DatabaseIsMigratedToTenants) {
+  testing::TempDir dir;
+  {
+    absl::StatusOr<SqliteDatabase> db =
+        SqliteDatabase::open((dir.path() / "jobs.sqlite3").string());
+    ASSERT_TRUE(db.ok()) << db.status();
+    // The version 2 schema, as released.
+    ASSERT_TRUE(db->exec(R"sql(
+PRAGMA auto_vacuum = INCREMENTAL;
+CREATE TABLE jobs (
+  seq INTEGER PRIMARY KEY AUTOINCREMENT,
+  id TEXT NOT NULL UNIQUE,
+  state TEXT NOT NULL CHECK (state IN ('QUEUED', 'RUNNING', 'SUCCEEDED', 'FAILED', 'CANCELLED')),
+  request_id TEXT UNIQUE,
+  fingerprint TEXT NOT NULL,
+  scene_name TEXT NOT NULL,
+  targets_summary BLOB NOT NULL,
+  progress BLOB,
+  error_code INTEGER NOT NULL DEFAULT 0,
+  error_message TEXT NOT NULL DEFAULT '',
+  create_us INTEGER NOT NULL,
+  start_us INTEGER,
+  end_us INTEGER,
+  attempts INTEGER NOT NULL DEFAULT 0,
+  crash_requeues INTEGER NOT NULL DEFAULT 0,
+  cancel_requested INTEGER NOT NULL DEFAULT 0
+);
+CREATE INDEX jobs_by_state ON jobs (state, seq);
+CREATE INDEX jobs_by_end ON jobs (end_us) WHERE end_us IS NOT NULL;
+CREATE TABLE job_data (
+  seq INTEGER PRIMARY KEY REFERENCES jobs (seq) ON DELETE CASCADE,
+  scene BLOB NOT NULL,
+  targets BLOB NOT NULL,
+  result BLOB,
+  solution BLOB
+);
+INSERT INTO jobs (seq, id, state, request_id, fingerprint, scene_name, targets_summary,
+                  create_us, end_us, attempts)
+  VALUES (7, '00000000000000aa', 'SUCCEEDED', 'r1', 'fp-a', 'old scene', x'', 1, 2, 1);
+INSERT INTO job_data (seq, scene, targets, result, solution)
+  VALUES (7, 'sceneAAAAA', 'tgt', 'result-bytes', 'solution');
+INSERT INTO jobs (seq, id, state, fingerprint, scene_name, targets_summary, create_us)
+  VALUES (8, '00000000000000bb', 'QUEUED', 'fp-b', 'queued scene', x'', 3);
+INSERT INTO job_data (seq, scene, targets) VALUES (8, 'sceneB', 'tgtB');
+PRAGMA user_version = 2;
+)sql")
+                    .ok());
+  }
+  auto store = open_store(dir);
+  ASSERT_NE(store, nullptr);
+  absl::StatusOr<JobRecord> old = store->get("00000000000000aa");
+  ASSERT_TRUE(old.ok()) << old.status();
+  EXPECT_EQ(old->tenant, "");
+  EXPECT_EQ(old->state, Job::SUCCEEDED);
+  EXPECT_EQ(old->request_id, "r1");
+  EXPECT_EQ(old->scene_name, "old scene");
+  EXPECT_EQ(old->position, 7);
+  absl::StatusOr<std::string> result = store->get_result(old->id);
+  ASSERT_TRUE(result.ok()) << result.status();
+  EXPECT_EQ(*result, "result-bytes");
+  EXPECT_EQ(*store->get_solution(old->id), "solution");
+  EXPECT_THAT(ids(*store->list(ListQuery())), ElementsAre(old->id, "00000000000000bb"));
+
+  // The old request_id still deduplicates for its tenant, and is free for another one.
+  NewJob retry = new_job("a", "r1");
+  absl::StatusOr<CreatedJob> same = store->create(retry);
+  ASSERT_TRUE(same.ok()) << same.status();
+  EXPECT_FALSE(same->created);
+  EXPECT_EQ(same->job.id, old->id);
+  absl::StatusOr<CreatedJob> other = store->create(tenant_job("acme", "a", "r1"));
+  ASSERT_TRUE(other.ok()) << other.status();
+  EXPECT_TRUE(other->created);
+  EXPECT_GT(other->job.position, 8);  // AUTOINCREMENT kept its counter
+
+  // Stored bytes came from job_data: 10 + 3 + 12 + 8 for the old job, 6 + 4 for the queued.
+  NewJob sized = new_job("x");  // 1 + 12 bytes
+  sized.admission.max_stored_bytes = 43 + 13 - 1;
+  EXPECT_EQ(store->create(sized).status().code(), absl::StatusCode::kResourceExhausted);
+  sized.admission.max_stored_bytes = 43 + 13;
+  EXPECT_TRUE(store->create(sized).ok());
+
+  // Deleting still cascades to job_data (the foreign key survived the rebuild).
+  ASSERT_TRUE(store->remove(old->id).ok());
+  EXPECT_EQ(store->get(old->id).status().code(), absl::StatusCode::kNotFound);
+}
+
 }  // namespace
 }  // namespace luxbound::service
