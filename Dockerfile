@@ -43,7 +43,8 @@ ARG DEBIAN_FRONTEND=noninteractive
 LABEL org.opencontainers.image.title="luxbound" \
       org.opencontainers.image.description="Guaranteed illuminance ranges by bounded hierarchical radiosity: the luxbound-server gRPC service and the luxbound CLI"
 
-# The shared libraries the two binaries link (each checked with ldd and dpkg -S on Debian 12),
+# The shared libraries the two binaries link (each checked with ldd and dpkg -S on Debian 12;
+# libssl3 holds the libcrypto the server uses for token hashes and PEM checks),
 # and a font for the illuminance-map legends. apt brings their own dependencies.
 RUN apt-get update \
  && apt-get install -y --no-install-recommends \
@@ -57,6 +58,7 @@ RUN apt-get update \
       libfmt9 \
       libopenimageio2.4 \
       libsqlite3-0 \
+      libssl3 \
       libtinyobjloader2rc10 \
       fonts-dejavu-core \
  && rm -rf /var/lib/apt/lists/*

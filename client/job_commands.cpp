@@ -117,14 +117,16 @@ int run_list_command(const ListCommandOptions& options, std::ostream& out, std::
   v1::ListJobsRequest request;
   request.set_page_size(options.page_size);
   for (v1::Job::State state : options.states) request.add_states(state);
-  out << absl::StrFormat("%-22s %-10s %-20s %-20s %s\n", "JOB", "STATE", "CREATED", "PROGRESS",
-                         "SCENE");
-  while (true) {
+  for (bool first = true;; first = false) {
     grpc::ClientContext context;
     ServiceConnection::set_unary_deadline(&context);
     v1::ListJobsResponse page;
     if (grpc::Status s = stub->ListJobs(&context, request, &page); !s.ok()) {
       return connection.report(s, "list the jobs", err);
+    }
+    if (first) {  // after the first answer: a refused call prints no table
+      out << absl::StrFormat("%-22s %-10s %-20s %-20s %s\n", "JOB", "STATE", "CREATED", "PROGRESS",
+                             "SCENE");
     }
     for (const v1::Job& job : page.jobs()) {
       std::string state = state_name(job.state());

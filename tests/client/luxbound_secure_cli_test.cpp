@@ -183,6 +183,7 @@ TEST_F(SecureCliTest, TokensAuthenticateHealthStaysOpenAndTenantsAreIsolated) {
   start(server);
   RunResult r = run({"list"}, tls_client());
   EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.out, "");  // not even the table's header
   EXPECT_THAT(r.err, HasSubstr("did not accept the credentials"));
   EXPECT_THAT(r.err, HasSubstr("Bearer"));
   r = run({"list"}, tls_client("wrong.token"));
@@ -235,13 +236,14 @@ TEST_F(SecureCliTest, TheTokensFileIsReloadedWhenItChangesAndOnSighup) {
   EXPECT_EQ(exit_code, 0) << read_file(path("server.log"));
 
   // Rewritten in place with the same size and modification time, which the poll cannot see:
-  // only SIGHUP reloads it. It revokes acme's token (the tenant's name changes).
+  // only SIGHUP reloads it. It revokes acme's token (a digit of its hash changes).
   struct stat before {};
   ASSERT_EQ(stat(tokens_.c_str(), &before), 0);
   std::string text = read_file(tokens_);
   const size_t at = text.find("acme ");
   ASSERT_NE(at, std::string::npos);
-  text.replace(at, 5, "acmf ");
+  char& digit = text[at + 5];
+  digit = digit == '0' ? '1' : '0';
   write_file(tokens_, text);
   const timespec times[2] = {before.st_atim, before.st_mtim};
   ASSERT_EQ(utimensat(AT_FDCWD, tokens_.c_str(), times, 0), 0);
@@ -275,7 +277,7 @@ TEST_F(SecureCliTest, QuotasAreResourceExhaustedNamingTheLimit) {
   r = run({"submit", "--demo", "--target-relative", "0.0001", "--max-seconds", "15"}, {});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string blocker = first_line(r.out);
-  r = run({"submit", path("scene.json")}, {});
+  r = run({"submit", path("scene.json"), "--max-seconds", "5"}, {});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_THAT(r.err, HasSubstr("RESOURCE_EXHAUSTED"));
   EXPECT_THAT(r.err, HasSubstr("tenant-max-active-jobs = 1"));

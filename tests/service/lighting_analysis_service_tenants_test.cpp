@@ -72,9 +72,10 @@ class TenantsTest : public ::testing::Test {
 
   grpc::Status submit(const std::string& token, Job* job, const std::string& request_id = "",
                       const luxbound::v1::Targets& targets = testing::loose_targets(),
-                      const std::string& scene_name = "tiny") {
+                      const std::string& scene_name = "tiny",
+                      const luxbound::v1::Scene& scene = testing::tiny_scene()) {
     luxbound::v1::SubmitJobRequest request;
-    *request.mutable_scene() = testing::tiny_scene();
+    *request.mutable_scene() = scene;
     request.mutable_scene()->set_name(scene_name);
     *request.mutable_targets() = targets;
     request.set_request_id(request_id);
@@ -144,6 +145,8 @@ class TenantsTest : public ::testing::Test {
       luxbound::v1::RenderMapRequest request;
       request.set_name(name);
       request.mutable_view()->set_grid_id("g");
+      request.mutable_view()->set_width_px(64);
+      request.set_format(luxbound::v1::MAP_FORMAT_PNG);
       auto context = context_with(token);
       auto reader = stub_->RenderMap(context.get(), request);
       luxbound::v1::RenderMapChunk chunk;
@@ -223,7 +226,7 @@ TEST_F(TenantsTest, AnotherTenantsJobIsNotFoundOnEveryRpcAndAbsentFromItsList) {
   const std::vector<grpc::Status> of_owner = every_job_rpc(kTokenA, done.name());
   EXPECT_TRUE(of_owner[0].ok()) << of_owner[0].error_message();
   EXPECT_TRUE(of_owner[2].ok()) << of_owner[2].error_message();
-  EXPECT_TRUE(of_owner[3].ok()) << of_owner[3].error_message();
+  EXPECT_TRUE(of_owner[3].ok()) << of_owner[3].error_code() << " " << of_owner[3].error_message();
   EXPECT_EQ(of_owner[4].error_code(), grpc::StatusCode::FAILED_PRECONDITION);  // SUCCEEDED
   EXPECT_TRUE(of_owner[5].ok()) << of_owner[5].error_message();
 }
@@ -265,7 +268,9 @@ TEST_F(TenantsTest, ActiveJobsQuotaIsPerTenantAndNamesTheLimit) {
   start(quotas);
   // The slow job keeps the only worker busy, so the tenant's second job would be QUEUED.
   Job slow;
-  ASSERT_TRUE(submit(kTokenA, &slow, "", testing::slow_targets(30)).ok());
+  ASSERT_TRUE(
+      submit(kTokenA, &slow, "", testing::slow_targets(30), "slow", client::demo_office_scene())
+          .ok());
   Job refused;
   const grpc::Status status = submit(kTokenA, &refused);
   EXPECT_EQ(status.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
