@@ -241,19 +241,19 @@ grpc::Status LightingAnalysisService::CancelJob(grpc::ServerContext* context,
   grpc::Status error;
   const absl::StatusOr<JobRecord> owned = caller_job(*context, request->name(), &error);
   if (!owned.ok()) return error;
-  const std::string* id = &owned->id;
-  absl::StatusOr<JobRecord> record = store_->request_cancel(*id, absl::Now());
+  const std::string& id = owned->id;
+  absl::StatusOr<JobRecord> record = store_->request_cancel(id, absl::Now());
   if (!record.ok()) return to_grpc_status(record.status());
-  const auto log = job_logger(*id);
+  const auto log = job_logger(id);
   if (record->state == Job::RUNNING) {
     // The store has cancel_requested first: a runner that starts meanwhile reads it there.
-    running_->cancel_by_user(*id);
+    running_->cancel_by_user(id);
     log->info("cancel requested while running");
   } else {
     log->info("cancelled ({})", Job::State_Name(record->state));
   }
   *response = view(*record);
-  events_->publish(*id, *response);
+  events_->publish(id, *response);
   return grpc::Status::OK;
 }
 
@@ -274,10 +274,10 @@ grpc::Status LightingAnalysisService::WatchJob(
   grpc::Status error;
   const absl::StatusOr<JobRecord> owned = caller_job(*context, request->name(), &error);
   if (!owned.ok()) return error;
-  const std::string* id = &owned->id;
+  const std::string& id = owned->id;
   // Subscribe before reading the snapshot, so that no change in between is missed.
-  JobEvents::Subscription subscription = events_->subscribe(*id);
-  absl::StatusOr<JobRecord> record = store_->get(*id);
+  JobEvents::Subscription subscription = events_->subscribe(id);
+  absl::StatusOr<JobRecord> record = store_->get(id);
   if (!record.ok()) return to_grpc_status(record.status());
 
   luxbound::v1::WatchJobResponse response;
@@ -302,7 +302,7 @@ grpc::Status LightingAnalysisService::WatchJob(
         // Normally every change is broadcast; the store catches anything that was not.
         if (absl::Now() - last_store_read < kWatchStoreRefresh) continue;
         last_store_read = absl::Now();
-        absl::StatusOr<JobRecord> fresh = store_->get(*id);
+        absl::StatusOr<JobRecord> fresh = store_->get(id);
         if (!fresh.ok()) return to_grpc_status(fresh.status());
         job = view(*fresh);
         break;
@@ -327,12 +327,12 @@ grpc::Status LightingAnalysisService::GetResult(grpc::ServerContext* context,
   grpc::Status error;
   const absl::StatusOr<JobRecord> owned = caller_job(*context, request->name(), &error);
   if (!owned.ok()) return error;
-  const std::string* id = &owned->id;
-  absl::StatusOr<std::string> bytes = store_->get_result(*id);
+  const std::string& id = owned->id;
+  absl::StatusOr<std::string> bytes = store_->get_result(id);
   if (!bytes.ok()) return to_grpc_status(bytes.status());
   if (!response->ParseFromString(*bytes)) {
     return to_grpc_status(
-        absl::DataLossError(absl::StrCat("the stored result of ", job_name(*id), " is damaged")));
+        absl::DataLossError(absl::StrCat("the stored result of ", job_name(id), " is damaged")));
   }
   return grpc::Status::OK;
 }
