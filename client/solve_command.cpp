@@ -18,10 +18,15 @@
 namespace luxbound::client {
 namespace {
 
+// Problems printed at most: a screenful, then a count of the rest.
+constexpr size_t kMaxPrintedViolations = 50;
+
 void print_violations(std::string_view header, const std::vector<FieldViolation>& violations,
                       std::ostream& err) {
   err << "luxbound: " << header << "\n";
-  for (const FieldViolation& v : violations) err << "  " << to_string(v) << "\n";
+  for (const FieldViolation& v : capped_violations(violations, kMaxPrintedViolations)) {
+    err << "  " << to_string(v) << "\n";
+  }
 }
 
 }  // namespace
@@ -49,7 +54,8 @@ CLI::App* add_solve_subcommand(CLI::App& app, SolveCommandOptions& options) {
   add_target_flags(*solve, options.targets);
   solve
       ->add_option("--threads", options.threads,
-                   "oneTBB worker threads for the solve (the result is the same for any count)")
+                   "oneTBB worker threads for the solve (the result is the same for any count; "
+                   "default: the machine's hardware threads)")
       ->type_name("N")
       ->check(positive_number())
       ->capture_default_str();

@@ -31,6 +31,7 @@ add_library(luxbound_service STATIC
   tenant_tokens.cpp
   token_file_watcher.cpp
   token_hash.cpp
+  undecodable_request.cpp
   worker_pool.cpp
 )
 # Headers are included as "server/service/<name>.h".

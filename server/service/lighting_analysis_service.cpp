@@ -54,15 +54,20 @@ void append_with_prefix(std::string_view prefix, std::vector<FieldViolation> fro
 }
 
 // Violations may quote the client's input (an unknown id, say); each is cut to a bounded
-// length so that an answer never echoes an arbitrarily long input back.
+// length so that an answer never echoes an arbitrarily long input back (bad_request caps
+// the list, but always lists the first violation whole).
 grpc::Status invalid_request(std::vector<FieldViolation> violations) {
   for (FieldViolation& v : violations) {
-    v.field = truncate_utf8(v.field, kMaxViolationBytes);
-    v.description = truncate_utf8(v.description, kMaxViolationBytes);
+    v.field = truncate_utf8(v.field, kMaxViolationTextBytes);
+    v.description = truncate_utf8(v.description, kMaxViolationTextBytes);
   }
   std::string message = absl::StrCat("invalid request: ", client::to_string(violations.front()));
-  if (violations.size() > 1) {
-    absl::StrAppend(&message, " (and ", violations.size() - 1, " more in the BadRequest details)");
+  int64_t problems = 0;  // an entry that counts omitted problems stands for that many
+  for (const FieldViolation& v : violations)
+    problems += std::max<int64_t>(client::omitted_count(v), 1);
+  if (problems > 1) {
+    absl::StrAppend(&message, " (and ", problems - 1,
+                    " more problems: see the BadRequest details)");
   }
   return bad_request(message, violations);
 }

@@ -99,13 +99,17 @@ struct SolveOptions {
   double min_element_size_m = 1e-3;                  // elements are not split below this diameter
   int threads = 1;  // oneTBB worker threads for this solve (>= 1); results do not depend on it
   bool keep_elements = false;  // fill SolveResult::elements (for maps)
+  // Test every occluder against each initial link instead of gathering its candidates through
+  // the occluder hierarchy (the solver before it, kept for side-by-side benchmarks). Fewer
+  // candidates can only remove occluders proven to block nothing; the ranges hold either way.
+  bool test_every_occluder = false;
 };
 
 // The relative width (width / upper) a range must meet when the targets give neither width.
 inline constexpr double kDefaultRelativeWidth = 0.1;
 
 // Whether `range` meets the targets' widths: max_width_lux and/or max_relative_width, or
-// kDefaultRelativeWidth when neither is set.
+// kDefaultRelativeWidth when neither is set. A range with a non-finite bound never does.
 bool meets_targets(const Range& range, const Targets& targets);
 
 // Errors: INVALID_ARGUMENT for scenes or targets the solver cannot take (with the field),
