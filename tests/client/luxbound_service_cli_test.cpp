@@ -377,8 +377,10 @@ TEST_F(ServiceCliTest, ListEscapesControlCharactersInSceneNames) {
   EXPECT_THAT(list.out, MatchesRegex("JOB +STATE +CREATED +PROGRESS +SCENE\n"
                                      "jobs/[0-9a-f]{16} +SUCCEEDED .* small\\\\njobs/0+ "
                                      "SUCCEEDED forged\\\\x1b\\[2J\n"));
+  // The server's log holds no scene contents at all (issue 16), so no name can forge a line.
   const std::string log = read_file(dir_.str() + "/server.log");
-  EXPECT_THAT(log, HasSubstr("small\\njobs/0000000000000000 SUCCEEDED forged\\x1b[2J"));
+  EXPECT_THAT(log, HasSubstr("queued: 2 surfaces"));
+  EXPECT_THAT(log, Not(HasSubstr("forged")));
   EXPECT_THAT(log, Not(HasSubstr("\x1b")));
 }
 
