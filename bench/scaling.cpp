@@ -9,7 +9,9 @@
 //   luxbound-bench-scaling [--sizes 1,2,4,6] [--max-seconds S] [--threads N]
 //                          [--compare-up-to K] [--out DIR] [--write-scene K FILE]
 //
-// Writes DIR/scaling.md (default bench/results). A plain program: one solve is seconds long.
+// Writes DIR/scaling.md (default bench/results), DIR/scaling.dat and DIR/scaling.gp (the worst
+// work-plane relative width after each round against time) and, with gnuplot on PATH,
+// DIR/scaling.png. A plain program: one solve is seconds long.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -42,6 +44,7 @@ struct Row {
   double first_answer_s = 0, total_s = 0, worst = 0, median = 0;
   int64_t links = 0, shaft_tests = 0, peak_bytes = 0;
   std::string stop;
+  std::vector<std::pair<double, double>> series;  // (seconds, worst relative width) per round
 };
 
 // One solve, in this process: what the row needs.
@@ -63,9 +66,10 @@ Row measure(int cells, bool hierarchy, double max_seconds, int threads) {
   options.threads = threads;
   options.test_every_occluder = !hierarchy;
   const auto start = Clock::now();
-  options.on_progress = [&](const Progress&) {
-    if (row.first_answer_s == 0)
-      row.first_answer_s = std::chrono::duration<double>(Clock::now() - start).count();
+  options.on_progress = [&](const Progress& p) {
+    const double t = std::chrono::duration<double>(Clock::now() - start).count();
+    if (row.first_answer_s == 0) row.first_answer_s = t;
+    row.series.push_back({t, p.worst_relative_width});
   };
   auto result = solve(*scene, targets, options);
   row.total_s = std::chrono::duration<double>(Clock::now() - start).count();
@@ -103,7 +107,9 @@ Row measure_in_child(int cells, bool hierarchy, double max_seconds, int threads)
     out.precision(17);
     out << r.polygons << ' ' << r.grid_points << ' ' << r.first_answer_s << ' ' << r.total_s << ' '
         << r.worst << ' ' << r.median << ' ' << r.links << ' ' << r.shaft_tests << ' '
-        << r.peak_bytes << ' ' << r.stop << '\n';
+        << r.peak_bytes << ' ' << r.series.size();
+    for (const auto& [t, w] : r.series) out << ' ' << t << ' ' << w;
+    out << ' ' << r.stop << '\n';
     const std::string s = out.str();
     if (write(fd[1], s.data(), s.size()) != static_cast<ssize_t>(s.size())) _exit(1);
     _exit(0);
@@ -121,6 +127,13 @@ Row measure_in_child(int cells, bool hierarchy, double max_seconds, int threads)
   std::istringstream in(text);
   in >> r.polygons >> r.grid_points >> r.first_answer_s >> r.total_s >> r.worst >> r.median >>
       r.links >> r.shaft_tests >> r.peak_bytes;
+  size_t rounds = 0;
+  in >> rounds;
+  for (size_t k = 0; k < rounds && in; ++k) {
+    double t = 0, w = 0;
+    in >> t >> w;
+    r.series.push_back({t, w});
+  }
   std::getline(in >> std::ws, r.stop);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || text.empty()) r.stop = "failed";
   return r;
@@ -198,6 +211,35 @@ int run(int argc, char** argv) {
   }
   std::cout << md.str();
   std::ofstream(out_dir + "/scaling.md") << md.str();
+  // Worst work-plane relative width against time, one gnuplot block per solve.
+  std::ofstream dat(out_dir + "/scaling.dat");
+  dat << "# seconds worst_relative_width, one block per size and occluder mode (index)\n";
+  std::ofstream gp(out_dir + "/scaling.gp");
+  gp << "# gnuplot script written by luxbound-bench-scaling; run it in this folder.\n"
+        "set terminal pngcairo size 1200,700 font 'DejaVu Sans,11'\nset output 'scaling.png'\n"
+        "set logscale x\nset xlabel 'seconds (2 threads)'\n"
+        "set ylabel 'worst work-plane width / upper bound'\nset yrange [0:1.05]\n"
+        "set key outside right\nset title 'Furnished offices: worst relative width against "
+        "time'\nplot ";
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const Row& r = rows[k];
+    dat << "# " << r.polygons << " polygons, " << (r.hierarchy ? "BVH" : "every occluder")
+        << "\n";
+    for (const auto& [t, w] : r.series) dat << t << ' ' << w << '\n';
+    dat << "\n\n";
+    gp << (k ? ", \\\n     " : "") << "'scaling.dat' index " << k << " with linespoints "
+       << (r.hierarchy ? "dt 1" : "dt 2") << " title '" << r.polygons << " polygons"
+       << (r.hierarchy ? "" : ", every occluder") << "'";
+  }
+  gp << "\n";
+  dat.close();
+  gp.close();
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+    const std::string cmd = "cd '" + out_dir + "' && gnuplot scaling.gp";
+    if (std::system(cmd.c_str()) != 0) std::cerr << "gnuplot failed\n";
+  } else {
+    std::cerr << "gnuplot not found: no scaling.png\n";
+  }
   return 0;
 }
 

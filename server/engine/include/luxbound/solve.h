@@ -90,6 +90,9 @@ struct Progress {
   std::string phase;
   int64_t elements = 0, links = 0;
   double widest_range_lux = 0;
+  // The largest width / upper bound over the requested points, grid cells and surface
+  // averages (1 for a range [0, 0+] of zero upper bound).
+  double worst_relative_width = 0;
   double fraction_met = 0;
 };
 

@@ -1029,27 +1029,33 @@ absl::StatusOr<SolveResult> Solver::run() {
     iterate_bounds(kRoundTolerance);
     current = results();
     current.stats.refinement_rounds = round;
-    double widest = 0;
+    double widest = 0, worst_relative = 0;
     int met = 0, total = 0;
+    auto widen = [&](const Range& r) {
+      widest = std::max(widest, r.width());
+      const double relative = r.upper > 0 ? r.width() / r.upper : (r.width() > 0 ? 1 : 0);
+      worst_relative = std::max(worst_relative, relative);
+    };
     for (const auto& p : current.points) {
-      widest = std::max(widest, p.illuminance_lux.width());
+      widen(p.illuminance_lux);
       met += p.target_met;
       ++total;
     }
     for (const auto& g : current.grids) {
-      for (const auto& c : g.cells) widest = std::max(widest, c.width());
+      for (const auto& c : g.cells) widen(c);
       met += g.target_met;
       ++total;
     }
     for (const auto& s : current.surfaces) {
       if (!s.requested) continue;
-      widest = std::max(widest, s.e_avg_lux.width());
+      widen(s.e_avg_lux);
       met += s.target_met;
       ++total;
     }
     if (options_.on_progress) {
       options_.on_progress({round == 0 ? "linking" : "refining", current.stats.elements,
-                            current.stats.links, widest, total ? double(met) / total : 1.0});
+                            current.stats.links, widest, worst_relative,
+                            total ? double(met) / total : 1.0});
     }
     if (cancelled()) return absl::CancelledError("solve cancelled");
     memory_ = {resident_bytes(), current.stats.elements, current.stats.links,
