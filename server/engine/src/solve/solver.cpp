@@ -179,6 +179,9 @@ class Solver {
   // Resident memory measured at the start of each refinement round, and the table sizes then.
   struct MemoryMark {
     int64_t resident_bytes = 0, elements = 0, links = 0, terms_per_element = 0;
+    // Candidate lists beyond the few per link that link_bytes counts, added since the
+    // measurement (the initial links of large polygons carry hundreds).
+    int64_t candidate_bytes = 0;
   } memory_;
   double seconds_per_link_ = 0;        // wall time per new link in the last apply_splits()
   double seconds_last_iteration_ = 0;  // wall time of the last iterate_bounds()
@@ -353,7 +356,7 @@ absl::Status Solver::link_initial() {
   links_of_point_.assign(points_.size(), {});
   unlinked_root_.assign(el.size(), false);
   unlinked_point_.assign(points_.size(), false);
-  memory_ = {resident_bytes(), static_cast<int64_t>(el.size()), 0, 0};
+  memory_ = {resident_bytes(), static_cast<int64_t>(el.size()), 0, 0, 0};
   // Room for every link the budget allows, in address space only (pages are touched as links
   // arrive): growing by reallocation moved each link about twice and cost a tenth of the solve.
   // Where the system refuses that much address space, the table grows as before.
@@ -409,6 +412,8 @@ absl::Status Solver::link_initial() {
       }
       for (Link& l : batch) {
         if (l.f_max <= 0) continue;
+        memory_.candidate_bytes +=
+            static_cast<int64_t>(sizeof(int) * (std::max<size_t>(l.candidates.capacity(), 5) - 5));
         lists[l.receiver].push_back(static_cast<int>(table.size()));
         table.push_back(std::move(l));
       }
@@ -737,7 +742,7 @@ std::optional<StopReason> Solver::spent_budget(int64_t planned_links) const {
   const int64_t link_bytes = sizeof(Link) + 5 * sizeof(int) + 4 * sizeof(double) +
                              (method_ == BoundMethod::kLinear ? sizeof(FormFactorBounds) + 16 : 0);
   const int64_t bytes = memory_.resident_bytes + (elements - memory_.elements) * element_bytes +
-                        (links - memory_.links) * link_bytes;
+                        (links - memory_.links) * link_bytes + memory_.candidate_bytes;
   // Time: what the planned links will take to compute, at the last round's rate per link, and
   // the bound iterations still to come: the final, tighter one (about two of a round's) and,
   // with planned links, the next round's.
@@ -1059,7 +1064,7 @@ absl::StatusOr<SolveResult> Solver::run() {
     }
     if (cancelled()) return absl::CancelledError("solve cancelled");
     memory_ = {resident_bytes(), current.stats.elements, current.stats.links,
-               gathering_.term_count() / std::max<int64_t>(1, current.stats.elements)};
+               gathering_.term_count() / std::max<int64_t>(1, current.stats.elements), 0};
     std::optional<StopReason> stop;
     if (current.all_targets_met) {
       stop = StopReason::kTargetsMet;
