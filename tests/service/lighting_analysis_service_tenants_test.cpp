@@ -18,22 +18,13 @@
 #include "server/service/token_hash.h"
 #include "temp_dir.h"
 #include "test_scenes.h"
+#include "token_hex.h"
 
 namespace luxbound::service {
 namespace {
 
 using luxbound::v1::Job;
 using ::testing::HasSubstr;
-
-std::string hex(const TokenHash& hash) {
-  static constexpr char kDigits[] = "0123456789abcdef";
-  std::string out;
-  for (uint8_t b : hash) {
-    out.push_back(kDigits[b >> 4]);
-    out.push_back(kDigits[b & 15]);
-  }
-  return out;
-}
 
 constexpr const char* kTokenA = "token-of-acme-0123456789";
 constexpr const char* kTokenB = "token-of-globex-9876543210";

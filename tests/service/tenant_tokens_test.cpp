@@ -7,22 +7,13 @@
 #include <thread>
 
 #include "temp_dir.h"
+#include "token_hex.h"
 
 namespace luxbound::service {
 namespace {
 
 using ::testing::HasSubstr;
 using ::testing::Not;
-
-std::string hex(const TokenHash& hash) {
-  static constexpr char kDigits[] = "0123456789abcdef";
-  std::string out;
-  for (uint8_t b : hash) {
-    out.push_back(kDigits[b >> 4]);
-    out.push_back(kDigits[b & 15]);
-  }
-  return out;
-}
 
 std::string line(const std::string& tenant, const std::string& token) {
   return tenant + " " + hex(sha256(token)) + "\n";
@@ -49,7 +40,7 @@ TEST(ParseTokens, ABadLineNamesFileAndLineButNeverEchoesIt) {
   EXPECT_THAT(tokens.status().message(), HasSubstr("SHA-256"));
   EXPECT_THAT(tokens.status().message(), Not(HasSubstr(secret)));
 
-  for (const std::string bad :
+  for (const std::string& bad :
        {std::string("only-one-field\n"), "acme " + hex(sha256("a")) + " extra\n",
         "bad/tenant " + hex(sha256("a")) + "\n", std::string(65, 'x') + " " + hex(sha256("a")),
         line("a", "same") + line("b", "same"), "zero " + std::string(64, '0')}) {
