@@ -103,6 +103,7 @@ absl::StatusOr<Targets> to_engine_targets(const v1::Targets& targets, const v1::
   if (targets.has_max_width_lux()) out.max_width_lux = targets.max_width_lux();
   if (targets.has_max_relative_width()) out.max_relative_width = targets.max_relative_width();
   out.criterion = to_engine_criterion(targets.criterion());
+  out.scheme = targets.scheme() == v1::SCHEME_RESIDUAL ? Scheme::kResidual : Scheme::kConstant;
   const Budget defaults;
   const v1::Budget& budget = targets.budget();
   out.budget.max_elements = or_default(budget.max_elements(), defaults.max_elements);

@@ -357,6 +357,9 @@ std::vector<FieldViolation> validate_targets(const v1::Targets& targets, const v
   if (!v1::Criterion_IsValid(targets.criterion())) {
     out.add("criterion", absl::StrCat(targets.criterion(), " is not a valid criterion"));
   }
+  if (!v1::Scheme_IsValid(targets.scheme())) {
+    out.add("scheme", absl::StrCat(targets.scheme(), " is not a valid scheme"));
+  }
   const v1::Budget& budget = targets.budget();
   check_budget_count(out, "budget.max_elements", budget.max_elements());
   check_budget_count(out, "budget.max_links", budget.max_links());

@@ -69,6 +69,17 @@ void add_target_flags(CLI::App& command, TargetOptions& options) {
       ->type_name("NAME")
       ->check(CLI::IsMember(choices))
       ->default_str("exhaustive");
+  command
+      .add_option_function<std::string>(
+          "--scheme",
+          [&options](const std::string& name) {
+            options.scheme = name == "residual" ? v1::SCHEME_RESIDUAL : v1::SCHEME_CONSTANT;
+          },
+          "how interreflections are bounded: constant (a range per element) or residual (also "
+          "a linear estimate per element with bounds on its error; both intersected)")
+      ->type_name("NAME")
+      ->check(CLI::IsMember({"constant", "residual"}))
+      ->default_str("constant");
   command.add_option("--max-seconds", options.max_seconds, "wall-clock budget of the solve, s")
       ->type_name("S")
       ->check(positive_number())
@@ -98,6 +109,7 @@ v1::Targets make_targets(const TargetOptions& options) {
   if (options.target_width_lux) targets.set_max_width_lux(*options.target_width_lux);
   if (options.target_relative) targets.set_max_relative_width(*options.target_relative);
   targets.set_criterion(options.criterion);
+  targets.set_scheme(options.scheme);
   targets.mutable_budget()->set_max_seconds(options.max_seconds);
   if (options.max_elements) targets.mutable_budget()->set_max_elements(*options.max_elements);
   if (options.max_links) targets.mutable_budget()->set_max_links(*options.max_links);
@@ -116,6 +128,7 @@ std::string flag_of(std::string_view targets_field) {
       {"max_width_lux", "--target-width-lux"},
       {"max_relative_width", "--target-relative"},
       {"criterion", "--criterion"},
+      {"scheme", "--scheme"},
       {"budget.max_seconds", "--max-seconds"},
       {"budget.max_elements", "--max-elements"},
       {"budget.max_links", "--max-links"},

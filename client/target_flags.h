@@ -20,13 +20,14 @@ struct TargetOptions {
   std::optional<double> target_width_lux;  // Targets.max_width_lux
   std::optional<double> target_relative;   // Targets.max_relative_width
   luxbound::v1::Criterion criterion = luxbound::v1::CRITERION_EXHAUSTIVE;
+  luxbound::v1::Scheme scheme = luxbound::v1::SCHEME_CONSTANT;
   double max_seconds = 60;                // Budget.max_seconds
   std::optional<int64_t> max_elements;    // Budget.max_elements; unset: the engine's default
   std::optional<int64_t> max_links;       // Budget.max_links; unset: the engine's default
   std::optional<int64_t> max_memory_mib;  // Budget.max_memory_bytes / 2^20; unset: default
 };
 
-// Adds --target-width-lux, --target-relative, --criterion, --max-seconds, --max-elements,
+// Adds --target-width-lux, --target-relative, --criterion, --scheme, --max-seconds, --max-elements,
 // --max-links and --max-memory-mib to `command`; parsing fills `options`, which must outlive the
 // parse. Bad values fail the parse (exit 2).
 void add_target_flags(CLI::App& command, TargetOptions& options);

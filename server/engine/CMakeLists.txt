@@ -19,6 +19,9 @@ add_library(luxbound_engine
   src/hierarchy/element_tree.cpp
   src/solve/knapsack.cpp
   src/solve/leaf_gathering.cpp
+  src/solve/linear_field.cpp
+  src/solve/element_grid.cpp
+  src/solve/residual_scheme.cpp
   src/solve/solver.cpp
 )
 target_include_directories(luxbound_engine PUBLIC include PRIVATE .)

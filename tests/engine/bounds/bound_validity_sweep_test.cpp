@@ -10,6 +10,7 @@
 
 #include "luxbound/form_factor.h"
 #include "luxbound/form_factor_bounds.h"
+#include "src/math/polygon_distance.h"
 #include "support/random_pairs.h"
 
 namespace luxbound {
@@ -96,14 +97,19 @@ TEST(BoundValiditySweep, NoGuaranteedMethodIsViolated) {
     }
     bool lischinski_far = false;
     std::map<BoundMethod, bool> bad;
+    const double line_width = 1e-12 * (receiver->diameter + emitter->diameter);
     for (const Vec3& p : dense_samples(receiver->vertices)) {
       const PointFormFactor f =
           point_form_factor(p, receiver->normal, *emitter, Derivatives::kNone);
       // F is discontinuous where the receiver touches the emitter: bounds flagged `contact`
-      // hold beside the contact line (the samples 1e-9 from it), not on it.
+      // hold beside the contact line (the samples 1e-9 from it), not on it, where F drops to
+      // 0 within a rounding distance of the emitter's plane.
       if (f.singular) continue;
+      const bool on_contact_line =
+          distance_point_polygon(p, emitter->vertices, emitter->normal) <= line_width;
       for (BoundMethod m : kMethods) {
         const FormFactorBounds& b = bounds[m];
+        if (b.contact && on_contact_line) continue;
         const double lo = b.lower_at(*receiver, p), hi = b.upper_at(*receiver, p);
         if (f.F + f.abs_error < lo || f.F - f.abs_error > hi) {
           if (!bad[m] && m != BoundMethod::kLischinski) {

@@ -9,6 +9,7 @@
 #include "client/scene_conversion.h"
 #include "client/scene_json.h"
 #include "luxbound/solve.h"
+#include "support/scheme_names.h"
 
 namespace luxbound {
 namespace {
@@ -34,7 +35,8 @@ std::map<std::string, Reference> read_reference(const std::string& path) {
   return out;
 }
 
-class CornellReference : public ::testing::Test {
+// Both schemes of interreflection bounds (MATH.md 4 and 6).
+class CornellReference : public ::testing::TestWithParam<Scheme> {
  protected:
   void SetUp() override {
     const std::string dir = std::string(LUXBOUND_SHARED_DIR) + "/scenes/cornell/";
@@ -49,6 +51,7 @@ class CornellReference : public ::testing::Test {
 
   SolveResult solve_with_budget(const Scene& scene, Criterion c = Criterion::kExhaustive) {
     Targets t;
+    t.scheme = GetParam();
     t.criterion = c;
     t.max_relative_width = 0.02;
     t.budget.max_elements = 4000;
@@ -61,7 +64,7 @@ class CornellReference : public ::testing::Test {
   std::map<std::string, Reference> reference_;
 };
 
-TEST_F(CornellReference, DirectRangesContainTheExactDirectLight) {
+TEST_P(CornellReference, DirectRangesContainTheExactDirectLight) {
   Scene direct = scene_;
   for (Surface& s : direct.surfaces) s.reflectance = 0;
   const SolveResult r = solve_with_budget(direct);
@@ -75,7 +78,7 @@ TEST_F(CornellReference, DirectRangesContainTheExactDirectLight) {
 }
 
 // Every criterion whose ranges are guaranteed.
-TEST_F(CornellReference, TotalRangesContainTheReferenceWithInterreflections) {
+TEST_P(CornellReference, TotalRangesContainTheReferenceWithInterreflections) {
   for (Criterion c : {Criterion::kSimple, Criterion::kExhaustive, Criterion::kExhaustiveLinear,
                       Criterion::kCertified}) {
     const SolveResult r = solve_with_budget(scene_, c);
@@ -89,6 +92,10 @@ TEST_F(CornellReference, TotalRangesContainTheReferenceWithInterreflections) {
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Schemes, CornellReference,
+                         ::testing::Values(Scheme::kConstant, Scheme::kResidual),
+                         testing::scheme_name);
 
 }  // namespace
 }  // namespace luxbound

@@ -10,12 +10,16 @@
 #include "luxbound/form_factor.h"
 #include "luxbound/solve.h"
 #include "support/polygons.h"
+#include "support/scheme_names.h"
 #include "support/segment_blocked.h"
 
 namespace luxbound {
 namespace {
 
 using testing::polygon;
+
+// Both schemes of interreflection bounds (MATH.md 4 and 6).
+class SolverHardCases : public ::testing::TestWithParam<Scheme> {};
 
 struct Case {
   Scene scene;
@@ -40,8 +44,9 @@ void add_points(Case& c, const std::vector<Vec3>& at, const Vec3& normal) {
   }
 }
 
-void expect_valid(const Case& c, double max_seconds) {
+void expect_valid(const Case& c, double max_seconds, Scheme scheme) {
   Targets t;
+  t.scheme = scheme;
   t.max_relative_width = 1e-3;
   t.budget.max_seconds = max_seconds;
   t.budget.max_elements = 20000;
@@ -62,7 +67,7 @@ void expect_valid(const Case& c, double max_seconds) {
   }
 }
 
-TEST(SolverHardCases, WallLuminaireMeetingTheFloor) {
+TEST_P(SolverHardCases, WallLuminaireMeetingTheFloor) {
   Case c;
   c.scene.surfaces.push_back(
       surface("wall_light", {{0, 0, 0}, {0, 1, 0}, {0, 1, 0.5}, {0, 0, 0.5}}, 0, 1000));
@@ -70,10 +75,10 @@ TEST(SolverHardCases, WallLuminaireMeetingTheFloor) {
       surface("floor", {{0, -1, 0}, {2, -1, 0}, {2, 2, 0}, {0, 2, 0}}, 0, 0));
   add_points(c, {{1e-3, 0.5, 0}, {1e-2, 0.5, 0}, {0.1, 0.5, 0}, {0.5, 0.5, 0}, {0, 0.5, 0}},
              {0, 0, 1});
-  expect_valid(c, 10);
+  expect_valid(c, 10, GetParam());
 }
 
-TEST(SolverHardCases, ThinStripAtGrazingDistances) {
+TEST_P(SolverHardCases, ThinStripAtGrazingDistances) {
   Case c;
   // A 2 m x 2 mm strip luminaire 1 mm above the floor, facing down.
   c.scene.surfaces.push_back(
@@ -83,10 +88,10 @@ TEST(SolverHardCases, ThinStripAtGrazingDistances) {
   add_points(c, {{1, 1e-3, 1e-4}, {1, 0.01, 1e-4}, {1, 0.5, 1e-4}, {2.5, 1e-3, 1e-4}}, {0, 0, 1});
   // The floor reflects, but the strip is a pure emitter facing down: nothing reflected from
   // the floor reaches a floor point, so the exact answer is still the direct one.
-  expect_valid(c, 10);
+  expect_valid(c, 10, GetParam());
 }
 
-TEST(SolverHardCases, TinyBrightSourceFarAway) {
+TEST_P(SolverHardCases, TinyBrightSourceFarAway) {
   Case c;
   const double s = 1e-3;  // a 1 mm panel 100 m up, 1e9 lm/m^2
   c.scene.surfaces.push_back(
@@ -94,10 +99,10 @@ TEST(SolverHardCases, TinyBrightSourceFarAway) {
   c.scene.surfaces.push_back(
       surface("floor", {{-50, -50, 0}, {50, -50, 0}, {50, 50, 0}, {-50, 50, 0}}, 0, 0));
   add_points(c, {{0, 0, 0}, {30, 10, 0}, {-49, 49, 0}}, {0, 0, 1});
-  expect_valid(c, 10);
+  expect_valid(c, 10, GetParam());
 }
 
-TEST(SolverHardCases, SceneFarFromTheOrigin) {
+TEST_P(SolverHardCases, SceneFarFromTheOrigin) {
   Case c;
   const Vec3 o{1e5, -1e5, 1e5};
   auto at = [&](double x, double y, double z) { return o + Vec3{x, y, z}; };
@@ -121,8 +126,12 @@ TEST(SolverHardCases, SceneFarFromTheOrigin) {
                        (lum.vertices[3] - lum.vertices[0]) * (j / 10.0);
         ASSERT_FALSE(testing::segment_blocked(p, y, occ));
       }
-  expect_valid(c, 10);
+  expect_valid(c, 10, GetParam());
 }
+
+INSTANTIATE_TEST_SUITE_P(Schemes, SolverHardCases,
+                         ::testing::Values(Scheme::kConstant, Scheme::kResidual),
+                         testing::scheme_name);
 
 }  // namespace
 }  // namespace luxbound

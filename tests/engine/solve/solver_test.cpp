@@ -10,6 +10,7 @@
 #include "luxbound/form_factor.h"
 #include "luxbound/solve.h"
 #include "support/polygons.h"
+#include "support/scheme_names.h"
 
 namespace luxbound {
 namespace {
@@ -35,13 +36,23 @@ std::vector<std::vector<Vec3>> box_faces(double a, double b, double c) {
           {{0, b, 0}, {a, b, 0}, {a, b, c}, {0, b, c}}};  // y = b, faces -y
 }
 
+// Every test here runs for both schemes of interreflection bounds (MATH.md 4 and 6).
+class Solver : public ::testing::TestWithParam<Scheme> {
+ protected:
+  Targets targets() const {
+    Targets t;
+    t.scheme = GetParam();
+    return t;
+  }
+};
+
 SolveResult solved(const Scene& scene, const Targets& targets) {
   auto r = solve(scene, targets);
   EXPECT_TRUE(r.ok()) << r.status();
   return r.ok() ? *r : SolveResult{};
 }
 
-TEST(Solver, SingleEmitterOverABlackFloorGivesExactPointValues) {
+TEST_P(Solver, SingleEmitterOverABlackFloorGivesExactPointValues) {
   Scene scene;
   const double m = 1000;
   scene.surfaces.push_back(
@@ -52,7 +63,7 @@ TEST(Solver, SingleEmitterOverABlackFloorGivesExactPointValues) {
                   {"corner", {1, 1, 0}, {0, 0, 1}},
                   {"far", {2.5, -1, 0}, {0, 0, 1}},
                   {"tilted", {0.3, 0.2, 0.1}, Vec3{0.6, 0, 0.8}}};
-  Targets t;
+  Targets t = targets();
   t.max_relative_width = 1e-6;
   const SolveResult r = solved(scene, t);
   ASSERT_EQ(r.points.size(), 4u);
@@ -70,14 +81,14 @@ TEST(Solver, SingleEmitterOverABlackFloorGivesExactPointValues) {
   EXPECT_EQ(r.stats.stop_reason, StopReason::kTargetsMet);
 }
 
-TEST(Solver, KeptElementsTileTheSurfacesAndContainTheExactIrradiance) {
+TEST_P(Solver, KeptElementsTileTheSurfacesAndContainTheExactIrradiance) {
   const double m = 1000;
   Scene scene;
   scene.surfaces.push_back(
       surface("panel", {{{-1, -1, 1}, {-1, 1, 1}, {1, 1, 1}, {1, -1, 1}}}, 0, m));
   scene.surfaces.push_back(
       surface("floor", {{{-3, -3, 0}, {3, -3, 0}, {3, 3, 0}, {-3, 3, 0}}}, 0, 0));
-  Targets t;
+  Targets t = targets();
   t.max_relative_width = 0.05;
   t.budget.max_elements = 2000;
   SolveOptions o;
@@ -103,7 +114,7 @@ TEST(Solver, KeptElementsTileTheSurfacesAndContainTheExactIrradiance) {
   EXPECT_TRUE(solve(scene, t, without)->elements.empty());
 }
 
-TEST(Solver, FurnaceRangesContainTheExactValueAndNarrowWithTheBudget) {
+TEST_P(Solver, FurnaceRangesContainTheExactValueAndNarrowWithTheBudget) {
   // Every face of a closed box emits e and reflects rho: B = e / (1 - rho) everywhere, and so
   // is the illuminance at any inner point. The shared edges of a closed box keep the lower
   // bounds converging slowly, so this checks validity at every budget and that more budget
@@ -116,7 +127,7 @@ TEST(Solver, FurnaceRangesContainTheExactValueAndNarrowWithTheBudget) {
   scene.points = {{"mid", {0.5, 0.75, 0.3}, {0, 0, 1}}, {"low", {0.2, 0.2, 1e-3}, {0, 0, 1}}};
   double previous = 1e300;
   for (int64_t elements : {100, 1000, 5000}) {
-    Targets t;
+    Targets t = targets();
     t.max_relative_width = 0.01;
     t.budget.max_elements = elements;
     const SolveResult r = solved(scene, t);
@@ -133,7 +144,7 @@ TEST(Solver, FurnaceRangesContainTheExactValueAndNarrowWithTheBudget) {
   }
 }
 
-TEST(Solver, SaysWhichLimitStoppedIt) {
+TEST_P(Solver, SaysWhichLimitStoppedIt) {
   // The furnace box again, with a target out of reach: each limit in turn ends the solve.
   Scene scene;
   const auto faces = box_faces(1, 1.5, 2);
@@ -141,7 +152,7 @@ TEST(Solver, SaysWhichLimitStoppedIt) {
     scene.surfaces.push_back(surface(std::to_string(i), {faces[i]}, 0.5, 100));
   scene.points = {{"mid", {0.5, 0.75, 0.3}, {0, 0, 1}}};
   auto stopped_by = [&](auto&& limit, const SolveOptions& options = {}) {
-    Targets t;
+    Targets t = targets();
     t.max_relative_width = 1e-4;
     limit(t);
     auto r = solve(scene, t, options);
@@ -159,7 +170,7 @@ TEST(Solver, SaysWhichLimitStoppedIt) {
   EXPECT_EQ(stopped_by([](Targets&) {}, unsplittable), StopReason::kNoFurtherRefinement);
 }
 
-TEST(Solver, EnergyBalanceInAClosedRoom) {
+TEST_P(Solver, EnergyBalanceInAClosedRoom) {
   // CIE 171 TC 5.8 style: all light emitted by the ceiling ends up incident on the room's
   // surfaces, with interreflections: sum A E_avg = M A_c / (1 - rho) for a uniform rho.
   const double m = 500, rho = 0.4;
@@ -168,7 +179,7 @@ TEST(Solver, EnergyBalanceInAClosedRoom) {
   const char* names[] = {"floor", "ceiling", "x0", "x1", "y0", "y1"};
   for (int i = 0; i < 6; ++i)
     scene.surfaces.push_back(surface(names[i], {faces[i]}, rho, i == 1 ? m : 0));
-  Targets t;
+  Targets t = targets();
   t.max_relative_width = 0.2;
   t.budget.max_elements = 3000;
   const SolveResult r = solved(scene, t);
@@ -187,7 +198,7 @@ TEST(Solver, EnergyBalanceInAClosedRoom) {
 // with ranges that hold (they take part in the light transport), but marked not requested: a
 // wide range there must not keep the solver from saying that the requested point is met. A
 // black surface that nobody asked for gets no links, so it has no range to report.
-TEST(Solver, ReportsUnrequestedSurfacesWithoutTargetingThem) {
+TEST_P(Solver, ReportsUnrequestedSurfacesWithoutTargetingThem) {
   const double m = 1000, rho = 0.5;
   Scene scene;
   scene.surfaces.push_back(
@@ -197,7 +208,7 @@ TEST(Solver, ReportsUnrequestedSurfacesWithoutTargetingThem) {
   scene.surfaces.push_back(
       surface("black", {{{3, -1, 0}, {4, -1, 0}, {4, 1, 0}, {3, 1, 0}}}, 0, 0));
   scene.points.push_back({"p", {0, 0, 0.5}, {0, 0, -1}});  // facing the floor
-  Targets t;
+  Targets t = targets();
   t.max_relative_width = 0.5;
   t.outputs.points = {"p"};
   const SolveResult r = solved(scene, t);
@@ -224,7 +235,7 @@ TEST(Solver, ReportsUnrequestedSurfacesWithoutTargetingThem) {
   for (const SurfaceResult& s : with_floor.surfaces) EXPECT_EQ(s.requested, s.id == "floor");
 }
 
-TEST(Solver, ResultsDoNotDependOnTheThreadCount) {
+TEST_P(Solver, ResultsDoNotDependOnTheThreadCount) {
   // A closed room with an occluder and a grid: parallel link computation and Jacobi bound
   // sweeps (and, with linear bounds, the per-leaf terms) must give bit-identical ranges for any
   // number of threads.
@@ -237,7 +248,7 @@ TEST(Solver, ResultsDoNotDependOnTheThreadCount) {
   scene.surfaces.push_back(surface("table", {table}, 0.3, 0));
   scene.grids.push_back({"grid", {0.2, 0.2, 0.8}, {2.6, 0, 0}, {0, 1.6, 0}, 5, 3, {0, 0, 1}});
   for (Criterion criterion : {Criterion::kExhaustive, Criterion::kExhaustiveLinear}) {
-    Targets t;
+    Targets t = targets();
     t.criterion = criterion;
     t.max_relative_width = 0.05;
     t.budget.max_elements = 3000;
@@ -313,7 +324,7 @@ Scene panel_blocker_floor(double m, double h) {
   return scene;
 }
 
-TEST(Solver, OccluderRangesContainTheExactShadowedValues) {
+TEST_P(Solver, OccluderRangesContainTheExactShadowedValues) {
   const double m = 1000;
   Scene scene = panel_blocker_floor(m, 3);
   const std::vector<Vec3>& occ = kBlocker;
@@ -324,7 +335,7 @@ TEST(Solver, OccluderRangesContainTheExactShadowedValues) {
       xs.push_back({x, y, 0});
     }
   }
-  Targets t;
+  Targets t = targets();
   t.max_width_lux = 2;
   t.budget.max_seconds = 20;
   const SolveResult r = solved(scene, t);
@@ -345,9 +356,10 @@ TEST(Solver, OccluderRangesContainTheExactShadowedValues) {
 // elements come from the maximal emitter, the lower ones from the minimal emitter; with
 // linear bounds, from the links' linear bounds evaluated on each element below them.
 // A solve for the surface "floor" alone, keeping every leaf element's range.
-absl::StatusOr<SolveResult> floor_with_elements(const Scene& scene, Criterion c, double relative,
-                                                int64_t max_elements) {
+absl::StatusOr<SolveResult> floor_with_elements(const Scene& scene, Scheme scheme, Criterion c,
+                                                double relative, int64_t max_elements) {
   Targets t;
+  t.scheme = scheme;
   t.criterion = c;
   t.max_relative_width = relative;
   t.outputs.surfaces = {"floor"};
@@ -357,13 +369,13 @@ absl::StatusOr<SolveResult> floor_with_elements(const Scene& scene, Criterion c,
   return solve(scene, t, o);
 }
 
-TEST(Solver, ShadowedElementRangesContainTheExactValues) {
+TEST_P(Solver, ShadowedElementRangesContainTheExactValues) {
   const double m = 1000;
   const Scene scene = panel_blocker_floor(m, 2);
   const std::vector<Vec3>& occ = kBlocker;
   const ConvexPolygon panel = scene.surfaces[0].polygons[0];
   for (Criterion c : {Criterion::kExhaustive, Criterion::kExhaustiveLinear}) {
-    const auto r = floor_with_elements(scene, c, 0.05, 4000);
+    const auto r = floor_with_elements(scene, GetParam(), c, 0.05, 4000);
     ASSERT_TRUE(r.ok()) << r.status();
     int floor_elements = 0;
     for (const ElementSolution& e : r->elements) {
@@ -390,7 +402,7 @@ TEST(Solver, ShadowedElementRangesContainTheExactValues) {
 // The linear variant refines differently: its links stay coarse where F is concave, and the
 // elements below them are split instead (MATH.md 2f), so for the same budget it has fewer
 // links per element; its element ranges hold the exact irradiance all the same.
-TEST(Solver, LinearBoundsNeedFewerLinksAndStayValid) {
+TEST_P(Solver, LinearBoundsNeedFewerLinksAndStayValid) {
   const double m = 1000;
   Scene scene;
   scene.surfaces.push_back(
@@ -400,7 +412,7 @@ TEST(Solver, LinearBoundsNeedFewerLinksAndStayValid) {
   const ConvexPolygon panel = scene.surfaces[0].polygons[0];
   std::map<Criterion, SolveResult> results;
   for (Criterion c : {Criterion::kExhaustive, Criterion::kExhaustiveLinear}) {
-    const auto r = floor_with_elements(scene, c, 0.02, 3000);
+    const auto r = floor_with_elements(scene, GetParam(), c, 0.02, 3000);
     ASSERT_TRUE(r.ok()) << r.status();
     for (const ElementSolution& e : r->elements) {
       if (e.surface != 1) continue;
@@ -431,10 +443,10 @@ TEST(Solver, LinearBoundsNeedFewerLinksAndStayValid) {
             0.8 * static_cast<double>(ex.links) / ex.elements);
 }
 
-TEST(Solver, RejectsBadTargetsAndUnknownOutputs) {
+TEST_P(Solver, RejectsBadTargetsAndUnknownOutputs) {
   Scene scene;
   scene.surfaces.push_back(surface("panel", {{{0, 0, 1}, {0, 1, 1}, {1, 1, 1}, {1, 0, 1}}}, 0, 10));
-  Targets t;
+  Targets t = targets();
   t.max_relative_width = 1.5;
   EXPECT_THAT(solve(scene, t).status().message(),
               ::testing::HasSubstr("targets.max_relative_width"));
@@ -447,7 +459,7 @@ TEST(Solver, RejectsBadTargetsAndUnknownOutputs) {
               ::testing::HasSubstr("surfaces[0].reflectance: 1.2 is outside [0, 1)"));
 }
 
-TEST(Solver, CancelledBeforeTheFirstRound) {
+TEST_P(Solver, CancelledBeforeTheFirstRound) {
   Scene scene;
   scene.surfaces.push_back(surface("panel", {{{0, 0, 1}, {0, 1, 1}, {1, 1, 1}, {1, 0, 1}}}, 0, 10));
   scene.points = {{"p", {0.5, 0.5, 0}, {0, 0, 1}}};
@@ -456,6 +468,9 @@ TEST(Solver, CancelledBeforeTheFirstRound) {
   o.cancel = &cancel;
   EXPECT_EQ(solve(scene, {}, o).status().code(), absl::StatusCode::kCancelled);
 }
+
+INSTANTIATE_TEST_SUITE_P(Schemes, Solver, ::testing::Values(Scheme::kConstant, Scheme::kResidual),
+                         testing::scheme_name);
 
 }  // namespace
 }  // namespace luxbound

@@ -56,6 +56,12 @@ enum class Criterion {
   kCertified,          // conjecture-free bounds
 };
 
+// How interreflected light is bounded (MATH.md 6): kConstant keeps per element a radiosity
+// range valid at all of its points (first order in element size); kResidual adds a linear
+// estimate per element with bounds on its error (second order away from contact and
+// penumbrae), and reports the intersection of both, which holds since each does.
+enum class Scheme { kConstant, kResidual };
+
 struct Budget {
   int64_t max_elements = 200000;
   int64_t max_links = 5000000;
@@ -73,6 +79,7 @@ struct Targets {
   std::optional<double> max_width_lux;       // largest allowed width of each range, lux
   std::optional<double> max_relative_width;  // largest allowed width / upper, in (0, 1]
   Criterion criterion = Criterion::kExhaustive;
+  Scheme scheme = Scheme::kConstant;
   Budget budget;
   Outputs outputs;
 };

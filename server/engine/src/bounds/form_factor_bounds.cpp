@@ -26,6 +26,11 @@ constexpr double kRelativeMargin = 1e-12;  // outward inflation of every bound (
 constexpr double kEmptyOmegaArea = 1e-12;
 // Receiver and emitter closer than this fraction of their sizes are treated as touching.
 constexpr double kTouching = 1e-12;
+// Closer than this (but not touching), F can dip below its vertex values between them: the
+// 10^6-pair validity sweep found dips of 4e-8 and 6e-8 at gaps of 7e-8 and 3e-7 (relative).
+// Such pairs keep the vertex methods with kContactMargin more on either side. (The contact
+// rule's inset does not apply: F changes on the scale of the gap, which may be below the inset.)
+constexpr double kNearContact = 1e-6;
 
 struct Setup {
   const ConvexPolygon& receiver;
@@ -313,16 +318,17 @@ absl::StatusOr<FormFactorBounds> bounds_of(const ConvexPolygon& receiver,
   // "Reaching" a plane allows for rounding: a shared edge moved by a rigid motion is off the
   // other plane by ~1e-17 either way.
   const double reach = kTouching * (receiver.diameter + emitter.diameter);
+  const double near = kNearContact * (receiver.diameter + emitter.diameter);
   bool any_front = false, any_behind = false, receiver_reaches_plane = false;
   for (const Vec3& v : receiver.vertices) {
     const double h = dot(emitter.normal, v - emitter.vertices[0]);
     any_front |= h > 0;
     any_behind |= h < 0;
-    receiver_reaches_plane |= h <= reach;
+    receiver_reaches_plane |= h <= near;
   }
   bool emitter_reaches_plane = false;
   for (const Vec3& v : emitter.vertices) {
-    emitter_reaches_plane |= dot(receiver.normal, v - receiver.vertices[0]) <= reach;
+    emitter_reaches_plane |= dot(receiver.normal, v - receiver.vertices[0]) <= near;
   }
   const ClipResult clip = clip_to_half_space<double>(
       emitter.vertices, receiver.normal, dot(receiver.normal, receiver.vertices[0]), s.clipped);
@@ -333,10 +339,13 @@ absl::StatusOr<FormFactorBounds> bounds_of(const ConvexPolygon& receiver,
     return out;
   }
   s.straddles = any_behind;
-  // They can only meet where each reaches the other's plane; then measure.
+  // They can only meet (or nearly) where each reaches the other's plane; then measure.
+  bool near_contact = false;
   if (receiver_reaches_plane && emitter_reaches_plane) {
-    s.touching = distance_polygon_polygon(receiver.vertices, receiver.normal, emitter.vertices,
-                                          emitter.normal) <= reach;
+    const double gap = distance_polygon_polygon(receiver.vertices, receiver.normal,
+                                                emitter.vertices, emitter.normal);
+    s.touching = gap <= reach;
+    near_contact = gap <= near;
   }
   s.clipped_area =
       clip.cut ? 0.5 * norm(newell_normal(std::span<const Vec3>(s.clipped.data(), clip.size)))
@@ -394,6 +403,11 @@ absl::StatusOr<FormFactorBounds> bounds_of(const ConvexPolygon& receiver,
     out.path = upper.path;
   }
   if (method == BoundMethod::kLinear && concave) add_linear_bound(s, v, out);
+  if (near_contact) {
+    margin += kContactMargin;
+    if (out.linear_error) *out.linear_error += kContactMargin;
+    for (double& f : out.secant_F) f = std::max(0.0, f - kContactMargin);
+  }
   finish(margin, out);
   return out;
 }

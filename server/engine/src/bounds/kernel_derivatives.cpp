@@ -59,6 +59,20 @@ PairExtent pair_extent(const ConvexPolygon& receiver, const ConvexPolygon& sourc
   return e;
 }
 
+PairExtent pair_extent(const Vec3& x, const Vec3& n, const ConvexPolygon& source) {
+  PairExtent e;
+  e.a_min = kInf;
+  e.a_max = -kInf;
+  for (const Vec3& z : source.vertices) {
+    e.a_min = std::min(e.a_min, dot(n, z - x));
+    e.a_max = std::max(e.a_max, dot(n, z - x));
+    e.r_max = std::max(e.r_max, norm(z - x));
+  }
+  e.b_min = e.b_max = dot(source.normal, x - source.vertices[0]);
+  e.r_min = distance_point_polygon(x, source.vertices, source.normal);
+  return e;
+}
+
 double source_gradient_bound(const PairExtent& e) {
   if (!e.smooth()) return kInf;
   const double r2 = e.r_min * e.r_min;

@@ -26,6 +26,8 @@ struct PairExtent {
   bool smooth() const { return a_min >= 0 && b_min >= 0 && r_min > 0; }
 };
 PairExtent pair_extent(const ConvexPolygon& receiver, const ConvexPolygon& source);
+// The same for a receiver point x with unit normal n (a receiver of zero size).
+PairExtent pair_extent(const Vec3& x, const Vec3& n, const ConvexPolygon& source);
 
 // sup over the pair and unit t in the source plane of |dK/dt| <= 5 b_max / (pi r_min^4)
 // (MATH.md 6c); +infinity unless smooth().

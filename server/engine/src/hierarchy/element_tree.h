@@ -26,6 +26,9 @@ struct Element {
   double b_leaf_width = 0;
   // Irradiance (lux) at every point of a leaf, all links of it and its ancestors included.
   double h_min = 0, h_max = 0, h_est = 0;
+  // The range of the irradiance's mean over a leaf: [h_min, h_max], or narrower where the
+  // residual scheme bounds it (surface averages are built from it).
+  double h_mean_min = 0, h_mean_max = 0;
   bool leaf() const { return first_child < 0; }
 };
 

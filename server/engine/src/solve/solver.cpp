@@ -21,10 +21,12 @@
 #include "luxbound/solve.h"
 #include "oneapi/tbb/parallel_for.h"
 #include "oneapi/tbb/task_arena.h"
+#include "src/bounds/kernel_derivatives.h"
 #include "src/hierarchy/element_tree.h"
 #include "src/solve/knapsack.h"
 #include "src/solve/leaf_gathering.h"
 #include "src/solve/link.h"
+#include "src/solve/residual_scheme.h"
 #include "src/visibility/element_occlusion.h"
 #include "src/visibility/occluder_bvh.h"
 #include "src/visibility/point_occlusion.h"
@@ -44,6 +46,10 @@ constexpr double kPointShare = 0.05;
 // stopping earlier only leaves the ranges a little wider.
 constexpr double kRoundTolerance = 1e-5;
 constexpr double kFinalTolerance = 1e-9;
+// The residual scheme's grid per element side (MATH.md 6d's m): coarser between rounds, where
+// it only decides whether to go on and where to refine.
+constexpr int kRoundResidualGrid = 3;
+constexpr int kFinalResidualGrid = 6;
 // An element link splits its source rather than its receiver when the source's diameter is
 // more than this many times the receiver's (measured on the demo office against 1, 2, 8, 16
 // and the old rule, larger area: 4 gave the narrowest work-plane ranges in the same time).
@@ -112,6 +118,13 @@ class Solver {
   std::vector<int> initial_candidates(const OccluderBvh& bvh, const Link& l, bool point) const;
   void compute_link(Link& l, const std::vector<int>& parent_candidates, bool point) const;
   void iterate_bounds(double tolerance);
+  // The residual scheme's ranges (MATH.md 6) on the current links, intersected with the
+  // constant scheme's: elements' radiosity and irradiance bounds, and the points' ranges.
+  // A coarser residual grid between rounds than for the answer (MATH.md 6d's m).
+  void apply_residual_scheme(int grid);
+  bool residual_scheme() const {
+    return targets_.scheme == Scheme::kResidual && guaranteed_ && !linking_stop_;
+  }
   Range point_range(size_t p) const;  // irradiance at output point p, lux
   SolveResult results() const;
   bool meets(const Range& r) const;
@@ -138,6 +151,9 @@ class Solver {
     double form_factor = 0, source = 0;
   };
   RefinableUncertainty refinable(const Link& l) const;
+  // The residual scheme's share of a link that splitting its source narrows: the source
+  // moment |g| m1 of MATH.md 6c (6f).
+  double source_moment_share(const Link& l, bool point) const;
   // What ranks element links for splitting: their refinable uncertainty, or with Hanrahan's
   // heuristic (MATH.md 4) what the link carries, F B, not how uncertain it is.
   double split_score(const Link& l) const;
@@ -173,6 +189,10 @@ class Solver {
   std::optional<StopReason> linking_stop_;
   double b_ceiling_ = 0;     // sup of B over the scene, E_max / (1 - rho_max) (MATH.md 4)
   LeafGathering gathering_;  // per leaf, what it gathers through links with linear bounds
+  std::vector<Range> residual_points_;  // per point, the residual scheme's range (or none)
+  // Per element, from the last residual pass (MATH.md 6f): the slope of its radiosity
+  // estimate and, for leaves, the width of their residual enclosure.
+  std::vector<double> residual_slope_, residual_width_;
   SolveStats stats_;
   // Counted from parallel link computations; copied into the stats with the results.
   mutable std::atomic<int64_t> form_factor_evaluations_{0}, shaft_tests_{0};
@@ -598,6 +618,8 @@ void Solver::iterate_bounds(double tolerance) {
       e.h_min = n.h_min;
       e.h_max = n.h_max;
       e.h_est = n.h_est;
+      e.h_mean_min = n.h_min;
+      e.h_mean_max = n.h_max;
       e.b_min = n.b_min;
       e.b_max = n.b_max;
       e.b_est = n.b_est;
@@ -614,6 +636,63 @@ void Solver::iterate_bounds(double tolerance) {
   }
   seconds_last_iteration_ = std::chrono::duration<double>(Clock::now() - t0).count();
   stats_.seconds_iterate += seconds_last_iteration_;
+}
+
+void Solver::apply_residual_scheme(int grid) {
+  const auto t0 = Clock::now();
+  auto& el = tree_.elements();
+  std::vector<ResidualPoint> points;
+  for (const OutputPoint& p : points_) points.push_back({p.position, p.normal});
+  ResidualOptions o;
+  o.method = method_;
+  o.grid = grid;
+  o.arena = &arena_;
+  o.stop = [this] { return cancelled() || !time_left(); };
+  const ResidualRanges r =
+      residual_ranges({scene_, el, links_, links_into_, point_links_, links_of_point_, points}, o);
+  form_factor_evaluations_.fetch_add(r.form_factor_evaluations, std::memory_order_relaxed);
+  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  seconds_last_iteration_ += seconds;
+  stats_.seconds_iterate += seconds;
+  if (!r.complete) return;  // stopped: the constant scheme's ranges stand alone
+  // Each side only tightens, and never past the other: both ranges hold.
+  auto tighten = [](double& lo, double& hi, const Range& q) {
+    lo = std::max(lo, std::min(q.lower, hi));
+    hi = std::max(lo, std::min(hi, q.upper));
+  };
+  for (size_t e = 0; e < el.size(); ++e) {
+    Element& x = el[e];
+    tighten(x.b_min, x.b_max, r.radiosity[e]);
+    x.b_est = std::clamp(r.radiosity[e].estimate, x.b_min, x.b_max);
+    if (!x.leaf()) continue;
+    tighten(x.h_min, x.h_max, r.irradiance[e]);
+    x.h_mean_min = std::max(x.h_mean_min, x.h_min);
+    x.h_mean_max = std::min(x.h_mean_max, x.h_max);
+    tighten(x.h_mean_min, x.h_mean_max, r.mean_irradiance[e]);
+    x.h_est = std::clamp(r.mean_irradiance[e].estimate, x.h_mean_min, x.h_mean_max);
+    x.b_leaf_width = x.b_max - x.b_min;
+  }
+  residual_points_ = r.points;
+  residual_slope_ = r.slope;
+  residual_width_ = r.residual_width;
+}
+
+double Solver::source_moment_share(const Link& l, bool point) const {
+  if (static_cast<size_t>(l.source) >= residual_slope_.size()) return 0;
+  const auto& el = tree_.elements();
+  const Element& s = el[l.source];
+  const double slope = residual_slope_[l.source];
+  if (!(slope > 0)) return 0;
+  double radius = 0;
+  for (const Vec3& v : s.poly.vertices) radius = std::max(radius, norm(v - s.centre));
+  double share = slope * l.f_max * radius;  // the first-order bound of 6c
+  if (l.candidates.empty()) {
+    const PairExtent pair =
+        point ? pair_extent(points_[l.receiver].position, points_[l.receiver].normal, s.poly)
+              : pair_extent(el[l.receiver].poly, s.poly);
+    share = std::min(share, slope * source_gradient_bound(pair) * polar_moment(s.poly));
+  }
+  return share;
 }
 
 bool Solver::meets(const Range& r) const { return meets_targets(r, targets_); }
@@ -640,6 +719,12 @@ Range Solver::point_range(size_t p) const {
   }
   if (unlinked_point_[p]) items.push_back({b_ceiling_, 0, 1});  // it may see any source
   r.upper = std::max(r.lower, knapsack_upper(items).value);
+  if (p < residual_points_.size()) {  // both ranges hold: so does their intersection
+    const Range& q = residual_points_[p];
+    r.lower = std::max(r.lower, q.lower);
+    r.upper = std::max(r.lower, std::min(r.upper, q.upper));
+    r.estimate = q.estimate;
+  }
   r.estimate = std::clamp(r.estimate, r.lower, r.upper);
   return r;
 }
@@ -649,20 +734,25 @@ SolveResult Solver::results() const {
   SolveResult out;
   std::vector<Range> point_ranges(points_.size());
   for (size_t p = 0; p < points_.size(); ++p) point_ranges[p] = point_range(p);
-  auto summarize = [&](const std::vector<std::pair<Range, double>>& parts, Range& e_min,
-                       Range& e_avg, Range& e_max, Range& u0) {
+  // A range valid over a part (a leaf or a grid cell), the range of its mean, its area.
+  struct Part {
+    Range range, mean;
+    double area;
+  };
+  auto summarize = [&](const std::vector<Part>& parts, Range& e_min, Range& e_avg, Range& e_max,
+                       Range& u0) {
     double area = 0;
     e_min = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
              std::numeric_limits<double>::infinity()};
     e_max = {0, 0, 0};
     e_avg = {0, 0, 0};
-    for (const auto& [r, a] : parts) {
+    for (const auto& [r, mean, a] : parts) {
       e_min = {std::min(e_min.lower, r.lower), std::min(e_min.upper, r.upper),
                std::min(e_min.estimate, r.estimate)};
       e_max = {std::max(e_max.lower, r.lower), std::max(e_max.upper, r.upper),
                std::max(e_max.estimate, r.estimate)};
-      e_avg = {e_avg.lower + a * r.lower, e_avg.upper + a * r.upper,
-               e_avg.estimate + a * r.estimate};
+      e_avg = {e_avg.lower + a * mean.lower, e_avg.upper + a * mean.upper,
+               e_avg.estimate + a * mean.estimate};
       area += a;
     }
     if (parts.empty()) e_min = {0, 0, 0};
@@ -677,11 +767,11 @@ SolveResult Solver::results() const {
     out.points.push_back({points_[p].id, point_ranges[p], met, guaranteed_});
   }
   std::map<int, GridResult> grids;
-  std::map<int, std::vector<std::pair<Range, double>>> grid_parts;
+  std::map<int, std::vector<Part>> grid_parts;
   for (size_t p = 0; p < points_.size(); ++p) {
     if (points_[p].grid < 0) continue;
     grids[points_[p].grid].cells.push_back(point_ranges[p]);
-    grid_parts[points_[p].grid].push_back({point_ranges[p], 1.0});
+    grid_parts[points_[p].grid].push_back({point_ranges[p], point_ranges[p], 1.0});
   }
   for (auto& [g, gr] : grids) {
     gr.id = scene_.grids[g].id;
@@ -696,11 +786,12 @@ SolveResult Solver::results() const {
   // Requested surfaces, and the others that take part in the light transport (their leaves
   // are iterated, so their ranges hold too): reported, but only requested ones are targets.
   const size_t surface_count = scene_.surfaces.size();
-  std::vector<std::vector<std::pair<Range, double>>> parts(surface_count);
+  std::vector<std::vector<Part>> parts(surface_count);
   std::vector<double> area(surface_count, 0);
   for (const Element& e : el) {
     if (!e.leaf() || !(wanted_surface_[e.surface] || e.is_source)) continue;
-    parts[e.surface].push_back({{e.h_min, e.h_max, e.h_est}, e.poly.area});
+    parts[e.surface].push_back(
+        {{e.h_min, e.h_max, e.h_est}, {e.h_mean_min, e.h_mean_max, e.h_est}, e.poly.area});
     area[e.surface] += e.poly.area;
   }
   for (size_t s = 0; s < surface_count; ++s) {
@@ -780,7 +871,10 @@ Solver::RefinableUncertainty Solver::refinable(const Link& l) const {
 double Solver::split_score(const Link& l) const {
   if (targets_.criterion == Criterion::kHanrahan) return l.f_est * tree_.elements()[l.source].b_est;
   const RefinableUncertainty u = refinable(l);
-  return u.form_factor + u.source;
+  // The ranges are the intersection of both schemes': refine for both.
+  const double moment =
+      residual_scheme() && l.candidates.empty() ? source_moment_share(l, false) : 0;
+  return u.form_factor + u.source + moment;
 }
 
 std::optional<Solver::Split> Solver::plan_element_split(int index) {
@@ -798,8 +892,12 @@ std::optional<Solver::Split> Solver::plan_element_split(int index) {
   const bool r_ok = r.poly.diameter >= min_size, s_ok = s.poly.diameter >= min_size;
   if (!r_ok && !s_ok) return std::nullopt;
   const RefinableUncertainty u = refinable(parent);
+  // With the residual scheme, an unoccluded link's source moment is narrowed by splitting
+  // the source.
+  const double moment =
+      residual_scheme() && parent.candidates.empty() ? source_moment_share(parent, false) : 0;
   const bool split_receiver =
-      r_ok && (!s_ok || (u.source <= u.form_factor &&
+      r_ok && (!s_ok || (u.source + moment <= u.form_factor &&
                          kSourceSplitRatio * r.poly.diameter >= s.poly.diameter));
   const int side = split_receiver ? parent.receiver : parent.source;
   if (el[side].leaf() && !tree_.subdivide(side)) return std::nullopt;
@@ -887,9 +985,11 @@ bool Solver::refine_round(const SolveResult& current) {
     std::vector<std::pair<double, int>> u;
     for (int li : links_of_point_[p]) {
       const RefinableUncertainty r = refinable(point_links_[li]);
-      worst = std::max(worst, r.form_factor + r.source);
-      total += r.form_factor + r.source;
-      u.push_back({r.form_factor + r.source, li});
+      const double share = r.form_factor + r.source +
+                           (residual_scheme() ? source_moment_share(point_links_[li], true) : 0);
+      worst = std::max(worst, share);
+      total += share;
+      u.push_back({share, li});
     }
     // Only when refining the point's links would narrow its range noticeably; otherwise its
     // width comes from the sources' radiosity bounds, which importance refines.
@@ -913,7 +1013,17 @@ bool Solver::refine_round(const SolveResult& current) {
   }
   // Leaves under links with linear bounds: splitting the leaf narrows what it gathers from
   // those links without new links (index -1 - leaf in the ranking).
-  if (method_ == BoundMethod::kLinear) {
+  if (residual_scheme()) {
+    // Leaves whose residual enclosure is wide: splitting one narrows it about fourfold (6d).
+    const auto& el = tree_.elements();
+    for (size_t e = 0; e < el.size() && e < residual_width_.size(); ++e) {
+      if (!el[e].leaf() || !(weight[e] > 0)) continue;
+      const double score = weight[e] * 0.75 * residual_width_[e];
+      if (!(score > 0)) continue;
+      largest = std::max(largest, score);
+      scored.push_back({score, -1 - static_cast<int>(e)});
+    }
+  } else if (method_ == BoundMethod::kLinear) {
     const auto& el = tree_.elements();
     for (size_t e = 0; e < el.size(); ++e) {
       if (!el[e].leaf() || !(weight[e] > 0)) continue;
@@ -1032,6 +1142,7 @@ absl::StatusOr<SolveResult> Solver::run() {
   SolveResult current;
   for (int round = 0;; ++round) {
     iterate_bounds(kRoundTolerance);
+    if (residual_scheme()) apply_residual_scheme(kRoundResidualGrid);
     current = results();
     current.stats.refinement_rounds = round;
     double widest = 0, worst_relative = 0;
@@ -1077,6 +1188,7 @@ absl::StatusOr<SolveResult> Solver::run() {
     if (cancelled()) return absl::CancelledError("solve cancelled");
     if (stop) {
       iterate_bounds(kFinalTolerance);
+      if (residual_scheme()) apply_residual_scheme(kFinalResidualGrid);
       current = results();
       current.stats.refinement_rounds = round;
       current.stats.stop_reason = *stop;

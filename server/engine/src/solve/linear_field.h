@@ -1,0 +1,47 @@
+// A linear function over one planar element, l(y) = b + g.(y - c) (MATH.md 6a): the
+// second-order scheme's estimate of irradiance or radiosity on an element, with c the
+// element's area centroid (so b is l's mean over it) and g tangent to its plane.
+#pragma once
+
+#include <span>
+
+#include "luxbound/polygon.h"
+#include "luxbound/vec3.h"
+
+namespace luxbound {
+
+struct LinearField {
+  double b = 0;
+  Vec3 g;  // tangent to the element's plane
+  Vec3 c;  // the element's area centroid
+
+  double at(const Vec3& y) const { return b + dot(g, y - c); }
+  // Its extremes over the polygon are at vertices (it is linear).
+  double min_over(const ConvexPolygon& p) const;
+  double max_over(const ConvexPolygon& p) const;
+};
+
+// The area centroid of a convex polygon (the vertex average only for triangles and
+// parallelograms).
+Vec3 area_centroid(const ConvexPolygon& p);
+
+// Least-squares linear function in the polygon's plane through `values` at its vertices
+// (interpolation on a triangle), centred on `centroid`.
+LinearField fit_to_vertices(const ConvexPolygon& p, const Vec3& centroid,
+                            std::span<const double> values);
+
+// A parent's field from its children's (MATH.md 6a): b is the children's area-weighted mean,
+// the slope a least-squares fit through their centroid values. Any field would do: the parent's
+// error bounds are measured against it (largest_deviation).
+LinearField fit_to_children(const ConvexPolygon& parent, const Vec3& centroid,
+                            std::span<const LinearField> children,
+                            std::span<const double> child_areas);
+
+// max over the child's vertices of child(v) - parent(v): with the child's own error bound e+,
+// the parent's is e+ plus this (the difference of two linear functions peaks at a vertex).
+double largest_deviation(const LinearField& child, const ConvexPolygon& child_shape,
+                         const LinearField& parent);
+double smallest_deviation(const LinearField& child, const ConvexPolygon& child_shape,
+                          const LinearField& parent);
+
+}  // namespace luxbound

@@ -1,0 +1,57 @@
+// The second-order scheme of MATH.md 6 on the solver's hierarchy and links: a linear estimate
+// of the irradiance on every leaf (collocation at its vertices, 6b), the residual of that
+// estimate enclosed in split form on a grid of each leaf (6d), the source moments (6c), and
+// error bounds from monotone sweeps that start at the constant scheme's valid bounds (6d).
+// Its ranges hold on their own; the solver intersects them with the constant scheme's.
+#pragma once
+
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "luxbound/form_factor_bounds.h"
+#include "luxbound/scene.h"
+#include "luxbound/solve.h"
+#include "oneapi/tbb/task_arena.h"
+#include "src/hierarchy/element_tree.h"
+#include "src/solve/link.h"
+
+namespace luxbound {
+
+struct ResidualPoint {
+  Vec3 position, normal;
+};
+
+struct ResidualInputs {
+  const Scene& scene;
+  const std::vector<Element>& elements;  // with the constant scheme's bounds, all valid
+  const std::vector<Link>& links;
+  const std::vector<std::vector<int>>& links_into;
+  const std::vector<Link>& point_links;
+  const std::vector<std::vector<int>>& links_of_point;
+  std::span<const ResidualPoint> points;
+};
+
+struct ResidualOptions {
+  int grid = 6;  // m: the residual is evaluated at an (m + 1) x (m + 1) grid of each leaf
+  int max_estimate_passes = 8;
+  BoundMethod method = BoundMethod::kExhaustive;  // for the sub-triangles at contact
+  tbb::task_arena* arena = nullptr;
+  std::function<bool()> stop;  // cancel or out of time: the result is then incomplete
+};
+
+struct ResidualRanges {
+  bool complete = false;  // false when stopped: use none of it
+  // Per element (leaves only for irradiance): ranges valid at every point (almost
+  // everywhere, as the constant scheme's), lux and lm/m^2.
+  std::vector<Range> irradiance, mean_irradiance, radiosity;
+  std::vector<Range> points;  // per ResidualInputs::points
+  // What refinement needs (6f), per element: the slope |g| of its radiosity estimate, and for
+  // leaves the width of their residual enclosure (what splitting the leaf narrows).
+  std::vector<double> slope, residual_width;
+  int64_t form_factor_evaluations = 0;
+};
+
+ResidualRanges residual_ranges(const ResidualInputs& in, const ResidualOptions& options);
+
+}  // namespace luxbound
