@@ -2,6 +2,8 @@
 // independently (exact direct light; Radiance for the interreflections).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -93,8 +95,39 @@ TEST_P(CornellReference, TotalRangesContainTheReferenceWithInterreflections) {
   }
 }
 
+// The residual scheme's estimate (a linear field per element, MATH.md 6b) converges to the
+// reference as the elements shrink: its mean error over the points falls with the budget.
+class CornellEstimate : public CornellReference {};
+
+TEST_P(CornellEstimate, ConvergesToTheReference) {
+  double previous = 1e300;
+  for (int64_t elements : {250, 1000, 4000}) {
+    Targets t;
+    t.scheme = GetParam();
+    t.max_relative_width = 1e-4;  // out of reach: the budget decides the mesh
+    t.budget.max_elements = elements;
+    auto r = solve(scene_, t);
+    ASSERT_TRUE(r.ok()) << r.status();
+    double error = 0;
+    for (const PointResult& p : r->points) {
+      const Reference& ref = reference_.at(p.id);
+      error += std::fabs(p.illuminance_lux.estimate - ref.total) / ref.total;
+    }
+    error /= static_cast<double>(r->points.size());
+    std::printf("%lld elements: mean relative error of the estimate %.4f\n",
+                static_cast<long long>(r->stats.elements), error);
+    EXPECT_LT(error, previous) << elements << " elements";
+    previous = error;
+  }
+  // Measured 16.1%, 10.1% and 6.3% (the constant scheme's estimate: 13.7%, 9.4%, 4.9%): it
+  // converges, at first order so far (the estimate leaves out the sources' moments g.M1).
+  EXPECT_LT(previous, 0.08);
+}
+
 INSTANTIATE_TEST_SUITE_P(Schemes, CornellReference,
                          ::testing::Values(Scheme::kConstant, Scheme::kResidual),
+                         testing::scheme_name);
+INSTANTIATE_TEST_SUITE_P(Residual, CornellEstimate, ::testing::Values(Scheme::kResidual),
                          testing::scheme_name);
 
 }  // namespace
