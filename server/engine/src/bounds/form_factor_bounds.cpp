@@ -26,10 +26,13 @@ constexpr double kRelativeMargin = 1e-12;  // outward inflation of every bound (
 constexpr double kEmptyOmegaArea = 1e-12;
 // Receiver and emitter closer than this fraction of their sizes are treated as touching.
 constexpr double kTouching = 1e-12;
-// Closer than this (but not touching), F can dip below its vertex values between them: the
-// 10^6-pair validity sweep found dips of 4e-8 and 6e-8 at gaps of 7e-8 and 3e-7 (relative).
-// Such pairs keep the vertex methods with kContactMargin more on either side. (The contact
-// rule's inset does not apply: F changes on the scale of the gap, which may be below the inset.)
+// Closer than this (but not touching), F can dip far below its vertex values between them:
+// the 10^6-pair validity sweep found dips of 4e-8 and 6e-8 at gaps of 7e-8 and 3e-7
+// (relative), and one from 2e-5 to 6e-11 where a receiver edge passes 1e-10 from the
+// emitter's edge between its vertices. Such pairs take the conjecture-free lower bound and
+// kContactMargin more on the upper side. (The contact rule's inset does not apply: F changes
+// on the scale of the gap, which may be below the inset.) The inset receivers of touching
+// pairs are this close too; they keep the contact rule's own margin.
 constexpr double kNearContact = 1e-6;
 
 struct Setup {
@@ -403,12 +406,15 @@ absl::StatusOr<FormFactorBounds> bounds_of(const ConvexPolygon& receiver,
     out.path = upper.path;
   }
   if (method == BoundMethod::kLinear && concave) add_linear_bound(s, v, out);
-  if (near_contact) {
-    margin += kContactMargin;
-    if (out.linear_error) *out.linear_error += kContactMargin;
-    for (double& f : out.secant_F) f = std::max(0.0, f - kContactMargin);
-  }
   finish(margin, out);
+  if (near_contact && !contact_inset) {
+    FormFactorBounds safe;
+    conjecture_free_bounds(s, safe, out.path);
+    finish(0, safe);
+    out.min = std::min(out.min, safe.min);
+    out.max = std::min(1.0, out.max + kContactMargin);
+    out.linear_error.reset();  // its secant rests on the vertex values
+  }
   return out;
 }
 
