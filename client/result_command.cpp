@@ -1,5 +1,8 @@
 #include "client/result_command.h"
 
+#include <memory>
+#include <string>
+
 #include "CLI/CLI.hpp"
 #include "client/exit_codes.h"
 #include "client/result_csv.h"
@@ -23,12 +26,44 @@ grpc::Status get_job(Stub& stub, const std::string& name, v1::Job* job) {
   return stub.GetJob(&context, request, job);
 }
 
-grpc::Status get_result(Stub& stub, const std::string& name, v1::SolveResult* result) {
+grpc::Status get_result_unary(Stub& stub, const std::string& name, v1::SolveResult* result) {
   grpc::ClientContext context;
   ServiceConnection::set_unary_deadline(&context);
   v1::GetResultRequest request;
   request.set_name(name);
   return stub.GetResult(&context, request, result);
+}
+
+// StreamResult, so that a result of any size arrives (GetResult is one message, limited by
+// the server's --max-message-bytes); GetResult for a server that predates it.
+grpc::Status get_result(Stub& stub, const std::string& name, v1::SolveResult* result) {
+  grpc::ClientContext context;  // no deadline: a large result takes what it takes
+  v1::GetResultRequest request;
+  request.set_name(name);
+  std::unique_ptr<grpc::ClientReader<v1::ResultChunk>> reader =
+      stub.StreamResult(&context, request);
+  std::string bytes;
+  int64_t total = -1;
+  v1::ResultChunk chunk;
+  while (reader->Read(&chunk)) {
+    if (total < 0) {
+      total = chunk.total_bytes();
+      if (total > 0) bytes.reserve(static_cast<size_t>(total));
+    }
+    bytes += chunk.data();
+  }
+  grpc::Status status = reader->Finish();
+  if (status.error_code() == grpc::StatusCode::UNIMPLEMENTED) {
+    return get_result_unary(stub, name, result);
+  }
+  if (!status.ok()) return status;
+  if (static_cast<int64_t>(bytes.size()) != total || !result->ParseFromString(bytes)) {
+    return grpc::Status(grpc::StatusCode::DATA_LOSS,
+                        "the streamed result is incomplete or does not parse (" +
+                            std::to_string(bytes.size()) + " of " + std::to_string(total) +
+                            " bytes)");
+  }
+  return grpc::Status::OK;
 }
 
 void print_table(const v1::Job& job, const v1::SolveResult& result, std::ostream& out) {

@@ -132,6 +132,9 @@ int run(int argc, char** argv) {
   sigaddset(&handled_signals, SIGHUP);
   pthread_sigmask(SIG_BLOCK, &handled_signals, nullptr);
   signal(SIGPIPE, SIG_IGN);  // a closed stdout must not kill the server
+  // Past a file size limit (RLIMIT_FSIZE) a write fails with EFBIG, which the job store
+  // handles like a full disk; the default action of SIGXFSZ would kill the server instead.
+  signal(SIGXFSZ, SIG_IGN);
 
   CLI::App app{"luxbound-server: the luxbound lighting-analysis gRPC service", "luxbound-server"};
   Flags flags;

@@ -27,6 +27,9 @@ add_library(luxbound_service STATIC
   sqlite_database.cpp
   sqlite_job_store.cpp
   stored_solution.cpp
+  store_integrity.cpp
+  store_write_monitor.cpp
+  stream_result_rpc.cpp
   tenant_quotas.cpp
   tenant_tokens.cpp
   token_file_watcher.cpp

@@ -1,5 +1,6 @@
 #include "server/service/job_runner.h"
 
+#include <algorithm>
 #include <exception>
 #include <string>
 #include <utility>
@@ -7,6 +8,7 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "absl/time/clock.h"
 #include "client/field_violation.h"
 #include "client/result_conversion.h"
 #include "client/scene_conversion.h"
@@ -62,6 +64,36 @@ absl::StatusOr<luxbound::SolveResult> guarded_solve(const EngineInput& input,
   } catch (const std::exception& e) {
     return absl::InternalError(absl::StrCat("solve failed: ", e.what()));
   }
+}
+
+// Stores the outcome, retrying while the store cannot write (a full disk: UNAVAILABLE) with
+// a growing pause, until it can or a shutdown stops the job; the solve is not lost to a
+// disk that fills for a while. A retry after a write that failed but took effect finds the
+// job already finished: that counts as stored.
+absl::Status store_outcome(const std::string& id, const JobOutcome& outcome,
+                           const RunningJobs::Entry& entry, JobStore& store, spdlog::logger& log) {
+  absl::Status stored = store.finish(id, outcome);
+  absl::Duration pause = kOutcomeRetryFirstPause;
+  int retries = 0;
+  while (absl::IsUnavailable(stored)) {
+    if (retries == 0) {
+      log.warn("outcome not stored ({}); retrying until the store can write", stored.ToString());
+    }
+    const absl::Time until = absl::Now() + pause;
+    while (absl::Now() < until) {
+      if (entry.cancel && !entry.cancel_by_user) return stored;  // shutting down
+      absl::SleepFor(std::min(until - absl::Now(), absl::Milliseconds(50)));
+    }
+    pause = std::min(2 * pause, kOutcomeRetryMaxPause);
+    ++retries;
+    stored = store.finish(id, outcome);
+  }
+  if (retries > 0 && absl::IsFailedPrecondition(stored)) {
+    absl::StatusOr<JobRecord> now = store.get(id);
+    if (now.ok() && now->state == outcome.state) stored = absl::OkStatus();
+  }
+  if (retries > 0 && stored.ok()) log.info("outcome stored after {} retries", retries);
+  return stored;
 }
 
 }  // namespace
@@ -155,7 +187,7 @@ void run_job(ClaimedJob claimed, const JobRunnerContext& context) {
       outcome.error = result.status();
       log->warn("failed after {:.3f} s: {}", seconds, result.status().ToString());
     }
-    stored = context.store->finish(id, outcome);
+    stored = store_outcome(id, outcome, *entry, *context.store, *log);
   }
   if (!stored.ok()) {
     log->error(

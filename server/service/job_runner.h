@@ -18,8 +18,9 @@ struct JobRunnerContext {
 
 // Runs `claimed` (RUNNING in the store) to its end: SUCCEEDED with the result, FAILED with
 // the error, CANCELLED after CancelJob, or back to QUEUED when a shutdown stopped it
-// (RunningJobs::cancel_all). If the store cannot record the outcome the job stays RUNNING
-// there and the next start re-queues it.
+// (RunningJobs::cancel_all). While the store cannot write (UNAVAILABLE: a full disk) the
+// outcome is retried with a growing pause; only a shutdown ends the retries, and then the job
+// stays RUNNING in the store and the next start re-queues it.
 void run_job(ClaimedJob claimed, const JobRunnerContext& context);
 
 }  // namespace luxbound::service

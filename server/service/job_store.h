@@ -149,6 +149,10 @@ class JobStore {
   // CANCELLED if cancel_requested, FAILED (ABORTED) if it was already re-queued
   // `max_crash_requeues` times, and QUEUED otherwise.
   virtual absl::StatusOr<Recovery> recover_running(absl::Time now, int max_crash_requeues) = 0;
+
+  // A small durable write that changes nothing visible: whether the store can write now
+  // (UNAVAILABLE when it cannot, e.g. the disk is full).
+  virtual absl::Status probe_write() = 0;
 };
 
 inline bool is_terminal(JobState state) {

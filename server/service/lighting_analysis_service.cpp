@@ -19,6 +19,7 @@
 #include "server/service/render_map_rpc.h"
 #include "server/service/request_fingerprint.h"
 #include "server/service/service_limits.h"
+#include "server/service/stream_result_rpc.h"
 
 namespace luxbound::service {
 namespace {
@@ -105,6 +106,8 @@ LightingAnalysisService::LightingAnalysisService(const ServiceContext& context,
       quotas_(context.quotas),
       events_(context.events),
       running_(context.running),
+      write_monitor_(context.write_monitor),
+      max_message_bytes_(context.max_message_bytes),
       on_queued_(std::move(on_queued)) {}
 
 absl::StatusOr<JobRecord> LightingAnalysisService::caller_job(const grpc::ServerContext& context,
@@ -121,6 +124,10 @@ absl::StatusOr<JobRecord> LightingAnalysisService::caller_job(const grpc::Server
   if (record.ok() && record->tenant != *tenant) record = job_not_found(*id);
   if (!record.ok()) *error = to_grpc_status(record.status());
   return record;
+}
+
+absl::Status LightingAnalysisService::store_write_status() const {
+  return write_monitor_ == nullptr ? absl::OkStatus() : write_monitor_->write_status();
 }
 
 Job LightingAnalysisService::view(const JobRecord& record) {
@@ -141,6 +148,11 @@ grpc::Status LightingAnalysisService::SubmitJob(grpc::ServerContext* context,
   if (draining_) {
     return to_grpc_status(absl::UnavailableError(
         "the server is shutting down and takes no new jobs; retry with the same request_id"));
+  }
+  if (const absl::Status unwritable = store_write_status(); !unwritable.ok()) {
+    return to_grpc_status(absl::UnavailableError(
+        absl::StrCat(store_unwritable_message(unwritable),
+                     "; no new jobs until it can; retry later with the same request_id")));
   }
   std::vector<FieldViolation> violations;
   check_request_id(request->request_id(), &violations);
@@ -176,6 +188,11 @@ grpc::Status LightingAnalysisService::SubmitJob(grpc::ServerContext* context,
   job.create_time = absl::Now();
   job.admission = admission(quotas_);
   absl::StatusOr<CreatedJob> created = store_->create(job);
+  if (absl::IsUnavailable(created.status())) {
+    return to_grpc_status(absl::UnavailableError(
+        absl::StrCat(store_unwritable_message(created.status()),
+                     "; the job was not stored; retry later with the same request_id")));
+  }
   if (!created.ok()) return to_grpc_status(created.status());
   const auto log = job_logger(created->job.id);
   if (created->created) {
@@ -297,6 +314,13 @@ grpc::Status LightingAnalysisService::WatchJob(
       return grpc::Status(grpc::StatusCode::CANCELLED,
                           "the client went away or its deadline passed");
     }
+    // The job's progress and outcome cannot be stored now: say so rather than go quiet.
+    if (const absl::Status unwritable = store_write_status(); !unwritable.ok()) {
+      return to_grpc_status(absl::UnavailableError(absl::StrCat(
+          store_unwritable_message(unwritable), "; ", job_name(id),
+          " keeps its place and its outcome is stored once the store can write; watch it "
+          "again later")));
+    }
     Job job;
     switch (subscription.wait(kWatchWakeInterval, &job)) {
       case JobEvents::Subscription::Wait::kClosed:
@@ -335,11 +359,26 @@ grpc::Status LightingAnalysisService::GetResult(grpc::ServerContext* context,
   const std::string& id = owned->id;
   absl::StatusOr<std::string> bytes = store_->get_result(id);
   if (!bytes.ok()) return to_grpc_status(bytes.status());
+  if (grpc::Status fits = check_result_fits(job_name(id), bytes->size(), max_message_bytes_);
+      !fits.ok()) {
+    return fits;
+  }
   if (!response->ParseFromString(*bytes)) {
     return to_grpc_status(
         absl::DataLossError(absl::StrCat("the stored result of ", job_name(id), " is damaged")));
   }
   return grpc::Status::OK;
+}
+
+grpc::Status LightingAnalysisService::StreamResult(
+    grpc::ServerContext* context, const luxbound::v1::GetResultRequest* request,
+    grpc::ServerWriter<luxbound::v1::ResultChunk>* writer) {
+  grpc::Status error;
+  const absl::StatusOr<JobRecord> owned = caller_job(*context, request->name(), &error);
+  if (!owned.ok()) return error;
+  absl::StatusOr<std::string> bytes = store_->get_result(owned->id);
+  if (!bytes.ok()) return to_grpc_status(bytes.status());
+  return stream_result(*bytes, context, writer);
 }
 
 grpc::Status LightingAnalysisService::RenderMap(

@@ -12,18 +12,23 @@
 #include "server/service/job_events.h"
 #include "server/service/job_store.h"
 #include "server/service/running_jobs.h"
+#include "server/service/service_limits.h"
+#include "server/service/store_write_monitor.h"
 #include "server/service/tenant_quotas.h"
 #include "server/service/tenant_tokens.h"
 
 namespace luxbound::service {
 
 // What the service runs on. `tokens` null: single-tenant mode (every job is tenant "").
+// `write_monitor` null: the store is taken to be writable.
 struct ServiceContext {
   JobStore* store;
   JobEvents* events;
   RunningJobs* running;
   const TenantTokens* tokens;
   TenantQuotas quotas;
+  const StoreWriteMonitor* write_monitor = nullptr;
+  int64_t max_message_bytes = kDefaultMaxMessageBytes;  // GetResult answers at most this
 };
 
 class LightingAnalysisService final : public luxbound::v1::LightingAnalysis::Service {
@@ -52,11 +57,16 @@ class LightingAnalysisService final : public luxbound::v1::LightingAnalysis::Ser
   grpc::Status GetResult(grpc::ServerContext* context,
                          const luxbound::v1::GetResultRequest* request,
                          luxbound::v1::SolveResult* response) override;
+  grpc::Status StreamResult(grpc::ServerContext* context,
+                            const luxbound::v1::GetResultRequest* request,
+                            grpc::ServerWriter<luxbound::v1::ResultChunk>* writer) override;
   grpc::Status RenderMap(grpc::ServerContext* context,
                          const luxbound::v1::RenderMapRequest* request,
                          grpc::ServerWriter<luxbound::v1::RenderMapChunk>* writer) override;
 
  private:
+  // OK, or why the store cannot write now.
+  absl::Status store_write_status() const;
   // The stored job with the live progress of a running one.
   luxbound::v1::Job view(const JobRecord& record);
   // The job of a request's `name` if it belongs to the caller; otherwise the status to
@@ -70,6 +80,8 @@ class LightingAnalysisService final : public luxbound::v1::LightingAnalysis::Ser
   TenantQuotas quotas_;
   JobEvents* events_;
   RunningJobs* running_;
+  const StoreWriteMonitor* write_monitor_;
+  int64_t max_message_bytes_;
   std::function<void()> on_queued_;
   std::atomic<bool> draining_{false};
 };

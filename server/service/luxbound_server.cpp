@@ -128,15 +128,17 @@ absl::StatusOr<std::unique_ptr<LuxboundServer>> LuxboundServer::start(
   if (!recovery.ok()) return recovery.status();
   log_recovery(*recovery);
 
+  server->monitor_ = std::make_unique<StoreWriteMonitor>(server->store_.get(), kStoreProbeInterval);
   server->service_ = std::make_unique<LightingAnalysisService>(
-      ServiceContext{server->store_.get(), &server->events_, &server->running_,
-                     server->tokens_.get(), options.quotas},
+      ServiceContext{server->monitor_.get(), &server->events_, &server->running_,
+                     server->tokens_.get(), options.quotas, server->monitor_.get(),
+                     options.max_message_bytes},
       [self] { self->pool_->notify(); });
   server->pool_ =
-      std::make_unique<WorkerPool>(JobRunnerContext{server->store_.get(), &server->events_,
+      std::make_unique<WorkerPool>(JobRunnerContext{server->monitor_.get(), &server->events_,
                                                     &server->running_, options.threads_per_job},
                                    options.workers);
-  server->sweeper_ = std::make_unique<RetentionSweeper>(server->store_.get(), options.retention);
+  server->sweeper_ = std::make_unique<RetentionSweeper>(server->monitor_.get(), options.retention);
 
   grpc::EnableDefaultHealthCheckService(true);
   grpc::ServerBuilder builder;
@@ -162,6 +164,13 @@ absl::StatusOr<std::unique_ptr<LuxboundServer>> LuxboundServer::start(
   if (health != nullptr) {
     health->SetServingStatus(kServiceName, true);
     health->SetServingStatus(true);
+    // NOT_SERVING while the store cannot write: new jobs are refused and outcomes wait.
+    server->monitor_->on_change([self, health](bool writable) {
+      std::lock_guard lock(self->health_mu_);
+      if (self->draining_) return;
+      health->SetServingStatus(kServiceName, writable);
+      health->SetServingStatus(writable);
+    });
   }
   if (server->tokens_ != nullptr) {
     server->token_watcher_ = std::make_unique<TokenFileWatcher>(server->tokens_.get());
@@ -189,6 +198,10 @@ void LuxboundServer::shutdown() {
   std::call_once(shutdown_once_, [this] {
     spdlog::info("shutting down: no new jobs; running jobs get {} to finish",
                  absl::FormatDuration(options_.shutdown_grace));
+    {
+      std::lock_guard lock(health_mu_);
+      draining_ = true;
+    }
     service_->start_draining();
     if (grpc::HealthCheckServiceInterface* health = server_->GetHealthCheckService()) {
       health->SetServingStatus(false);

@@ -17,6 +17,7 @@
 #include "server/service/running_jobs.h"
 #include "server/service/server_options.h"
 #include "server/service/sqlite_job_store.h"
+#include "server/service/store_write_monitor.h"
 #include "server/service/tenant_tokens.h"
 #include "server/service/token_file_watcher.h"
 #include "server/service/worker_pool.h"
@@ -26,9 +27,9 @@ namespace luxbound::service {
 class LuxboundServer {
  public:
   // Opens the store, re-queues the jobs a previous server left RUNNING, starts the workers
-  // and starts serving (health: SERVING). Errors: the store's (e.g. FAILED_PRECONDITION for a
-  // data directory in use), INVALID_ARGUMENT for bad options, UNAVAILABLE if the address
-  // cannot be bound.
+  // and starts serving (health: SERVING; NOT_SERVING while the store cannot write). Errors: the
+  // store's (e.g. FAILED_PRECONDITION for a data directory in use), INVALID_ARGUMENT for bad
+  // options, UNAVAILABLE if the address cannot be bound.
   static absl::StatusOr<std::unique_ptr<LuxboundServer>> start(const ServerOptions& options);
   ~LuxboundServer();  // shutdown()
 
@@ -52,6 +53,9 @@ class LuxboundServer {
   std::string address_;
   int port_ = 0;
   std::unique_ptr<SqliteJobStore> store_;
+  std::unique_ptr<StoreWriteMonitor> monitor_;  // what everything but recovery uses
+  std::mutex health_mu_;                  // orders the store's health changes before the drain's
+  bool draining_ = false;                 // guarded by health_mu_
   std::unique_ptr<TenantTokens> tokens_;  // null: single-tenant mode
   std::unique_ptr<TokenFileWatcher> token_watcher_;
   JobEvents events_;

@@ -34,6 +34,15 @@ inline constexpr absl::Duration kProgressStoreInterval = absl::Milliseconds(500)
 // fails with ABORTED instead of being re-queued again: it may be what kills the server.
 inline constexpr int kMaxCrashRequeues = 3;
 
+// An outcome the store could not write (a full disk) is retried after this pause, doubling
+// up to the maximum, until it is stored or the server stops.
+inline constexpr absl::Duration kOutcomeRetryFirstPause = absl::Milliseconds(100);
+inline constexpr absl::Duration kOutcomeRetryMaxPause = absl::Seconds(5);
+
+// While the job store cannot write, a small write is tried this often to notice that it can
+// again (health back to SERVING) even when no outcome is waiting.
+inline constexpr absl::Duration kStoreProbeInterval = absl::Seconds(1);
+
 // Idle workers look for queued jobs at least this often (besides being woken on submit).
 inline constexpr absl::Duration kWorkerPollInterval = absl::Seconds(1);
 

@@ -14,6 +14,12 @@ absl::Status sqlite_status(int code, std::string_view message) {
       return absl::UnavailableError(text);
     case SQLITE_CONSTRAINT:
       return absl::AlreadyExistsError(text);
+    case SQLITE_FULL:   // no space left (ENOSPC) or max_page_count reached
+    case SQLITE_IOERR:  // a failed read, write or fsync (EFBIG, EIO, ...)
+      return absl::UnavailableError(text);
+    case SQLITE_CORRUPT:
+    case SQLITE_NOTADB:
+      return absl::DataLossError(text);
     default:
       return absl::InternalError(text);
   }

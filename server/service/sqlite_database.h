@@ -79,8 +79,9 @@ class SqliteTransaction {
   SqliteDatabase* db_;  // null once committed or moved from
 };
 
-// A status for a SQLite result code: BUSY and LOCKED are UNAVAILABLE (retryable),
-// CONSTRAINT is ALREADY_EXISTS, anything else INTERNAL.
+// A status for a SQLite result code: BUSY, LOCKED, FULL and IOERR are UNAVAILABLE
+// (retryable: a lock, a full disk, a failed write), CONSTRAINT is ALREADY_EXISTS, CORRUPT and
+// NOTADB are DATA_LOSS, anything else INTERNAL.
 absl::Status sqlite_status(int code, std::string_view message);
 
 }  // namespace luxbound::service

@@ -1,7 +1,6 @@
 #include "server/service/sqlite_job_store.h"
 
 #include <fcntl.h>
-#include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -11,6 +10,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "server/service/job_id.h"
+#include "server/service/store_integrity.h"
 
 namespace luxbound::service {
 namespace {
@@ -113,22 +113,21 @@ absl::Status wrong_state(std::string_view id, JobState state, std::string_view n
       absl::StrCat(job_name(id), " is ", state_text(state), "; ", std::string(needed)));
 }
 
-// flock() on a file beside the database: a second server on the same data directory would
-// re-queue the first one's RUNNING jobs. The kernel drops the lock when the process dies.
-absl::StatusOr<int> lock_data_dir(const std::filesystem::path& data_dir) {
-  const std::string path = (data_dir / "jobs.sqlite3.lock").string();
-  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0) return absl::ErrnoToStatus(errno, absl::StrCat(path, ": cannot open"));
-  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-    const int err = errno;
-    ::close(fd);
-    if (err == EWOULDBLOCK) {
-      return absl::FailedPreconditionError(absl::StrCat(
-          data_dir.string(), " is in use by another luxbound-server (", path, " is locked)"));
-    }
-    return absl::ErrnoToStatus(err, absl::StrCat(path, ": cannot lock"));
+// The one-server guard is the database file's own lock: locking_mode=EXCLUSIVE, taken at
+// once by BEGIN EXCLUSIVE and held until the connection closes. SQLite honours it in every
+// process (a second server, the sqlite3 shell), it cannot be deleted like a side file, and
+// the kernel drops it when the process dies. In WAL mode it also means no -shm file: the
+// WAL index lives in this process's heap.
+absl::Status hold_exclusive_lock(SqliteDatabase& db, const std::filesystem::path& path) {
+  if (absl::Status s = db.exec("PRAGMA locking_mode = EXCLUSIVE"); !s.ok()) return s;
+  absl::Status s = db.exec("BEGIN EXCLUSIVE");
+  if (s.ok()) return db.exec("COMMIT");
+  if (absl::IsUnavailable(s)) {  // SQLITE_BUSY: someone holds a lock on the file
+    return absl::FailedPreconditionError(absl::StrCat(path.parent_path().string(),
+                                                      " is in use by another luxbound-server (",
+                                                      path.string(), " is locked)"));
   }
-  return fd;
+  return absl::FailedPreconditionError(absl::StrCat(path.string(), ": cannot lock: ", s.message()));
 }
 
 // Version 1 databases lack job_data.solution; CREATE TABLE IF NOT EXISTS does not add it.
@@ -202,7 +201,47 @@ absl::Status configure(SqliteDatabase& db) {
   if (absl::Status s = db.exec(kSchemaRest); !s.ok()) return s;
   if (absl::Status s = add_solution_column(db); !s.ok()) return s;
   if (absl::Status s = db.exec("PRAGMA foreign_keys = ON"); !s.ok()) return s;
+  if (absl::Status s =
+          db.exec(absl::StrCat("PRAGMA application_id = ", kJobStoreApplicationId).c_str());
+      !s.ok()) {
+    return s;
+  }
   return db.exec(absl::StrCat("PRAGMA user_version = ", kSchemaVersion).c_str());
+}
+
+absl::Status fsync_path(const std::filesystem::path& path, int flags) {
+  const int fd = ::open(path.c_str(), flags | O_CLOEXEC);
+  if (fd < 0) return absl::ErrnoToStatus(errno, absl::StrCat(path.string(), ": cannot open"));
+  const int rc = ::fsync(fd);
+  const int err = errno;
+  ::close(fd);
+  if (rc != 0) return absl::ErrnoToStatus(err, absl::StrCat(path.string(), ": cannot fsync"));
+  return absl::OkStatus();
+}
+
+// A new store is built whole under a temporary name and linked into place, so that a crash
+// while creating it never leaves a half-made (or 0-byte) jobs.sqlite3 behind; check_store_file
+// can then refuse every empty file. link() does not replace: of two servers starting on an
+// empty directory at once, the second one opens the first one's store (and meets its lock).
+absl::Status create_store(const std::filesystem::path& path) {
+  const std::filesystem::path building =
+      path.parent_path() / absl::StrCat(path.filename().string(), ".new-", ::getpid());
+  std::error_code ec;
+  std::filesystem::remove(building, ec);
+  absl::Status s = [&]() -> absl::Status {
+    absl::StatusOr<SqliteDatabase> db = SqliteDatabase::open(building.string());
+    if (!db.ok()) return db.status();
+    return configure(*db);
+  }();
+  if (s.ok()) s = fsync_path(building, O_RDONLY);
+  if (s.ok() && ::link(building.c_str(), path.c_str()) != 0 && errno != EEXIST) {
+    s = absl::ErrnoToStatus(errno, absl::StrCat(path.string(), ": cannot create"));
+  }
+  for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
+    std::filesystem::remove(building.string() + suffix, ec);
+  }
+  if (s.ok()) s = fsync_path(path.parent_path(), O_RDONLY | O_DIRECTORY);
+  return s;
 }
 
 }  // namespace
@@ -215,20 +254,22 @@ absl::StatusOr<std::unique_ptr<SqliteJobStore>> SqliteJobStore::open(
     return absl::ErrnoToStatus(ec.value(),
                                absl::StrCat(data_dir.string(), ": cannot create: ", ec.message()));
   }
-  absl::StatusOr<int> lock_fd = lock_data_dir(data_dir);
-  if (!lock_fd.ok()) return lock_fd.status();
-  absl::StatusOr<SqliteDatabase> db = SqliteDatabase::open((data_dir / "jobs.sqlite3").string());
-  absl::Status s = db.ok() ? configure(*db) : db.status();
-  if (!s.ok()) {
-    ::close(*lock_fd);
-    return s;
+  const std::filesystem::path path = data_dir / "jobs.sqlite3";
+  if (!std::filesystem::exists(path, ec)) {
+    if (absl::Status s = create_store(path); !s.ok()) return s;
   }
-  return std::unique_ptr<SqliteJobStore>(new SqliteJobStore(*std::move(db), *lock_fd));
+  if (absl::Status s = check_store_file(path); !s.ok()) return s;
+  absl::StatusOr<SqliteDatabase> db = SqliteDatabase::open(path.string());
+  if (!db.ok()) return db.status();
+  for (auto step : {hold_exclusive_lock, check_store_identity, check_store_integrity}) {
+    if (absl::Status s = step(*db, path); !s.ok()) return s;
+  }
+  if (absl::Status s = configure(*db); !s.ok()) return s;
+  if (absl::Status s = check_store_columns(*db, path); !s.ok()) return s;
+  return std::unique_ptr<SqliteJobStore>(new SqliteJobStore(*std::move(db)));
 }
 
-SqliteJobStore::~SqliteJobStore() {
-  if (lock_fd_ >= 0) ::close(lock_fd_);
-}
+SqliteJobStore::~SqliteJobStore() = default;
 
 absl::StatusOr<JobRecord> SqliteJobStore::get_locked(std::string_view id) {
   absl::StatusOr<SqliteStatement> stmt =
@@ -684,6 +725,27 @@ absl::StatusOr<Recovery> SqliteJobStore::recover_running(absl::Time now, int max
   }
   if (absl::Status s = txn->commit(); !s.ok()) return s;
   return recovery;
+}
+
+absl::Status SqliteJobStore::probe_write() {
+  std::lock_guard lock(mu_);
+  if (absl::Status s = durable_locked(true); !s.ok()) return s;
+  // Rewrites the header page with the same version: one WAL frame and an fsync.
+  absl::StatusOr<SqliteTransaction> txn = SqliteTransaction::begin(db_);
+  if (!txn.ok()) return txn.status();
+  if (absl::Status s = db_.exec(absl::StrCat("PRAGMA user_version = ", kSchemaVersion).c_str());
+      !s.ok()) {
+    return s;
+  }
+  return txn->commit();
+}
+
+absl::Status SqliteJobStore::limit_growth_for_testing(std::optional<int64_t> pages) {
+  std::lock_guard lock(mu_);
+  absl::StatusOr<int64_t> count = single_int(db_, "PRAGMA page_count");
+  if (!count.ok()) return count.status();
+  const int64_t limit = pages ? *count + *pages : int64_t{4294967294};  // SQLite's largest
+  return db_.exec(absl::StrCat("PRAGMA max_page_count = ", limit).c_str());
 }
 
 }  // namespace luxbound::service

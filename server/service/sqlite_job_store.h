@@ -3,8 +3,8 @@
 // with synchronous=FULL: on disk before the call returns, safe against kill -9 and power
 // loss. Claims and progress commit with synchronous=NORMAL (no fsync of their own; safe
 // against kill -9, and after a power loss at worst a claimed job is QUEUED again or shows an
-// older progress). One connection, serialised by a mutex; a lock file keeps a second server
-// off the same data directory.
+// older progress). One connection, serialised by a mutex, holding the database file's exclusive
+// lock for its lifetime: a second server on the same data directory cannot open it.
 #pragma once
 
 #include <filesystem>
@@ -22,7 +22,9 @@ namespace luxbound::service {
 class SqliteJobStore final : public JobStore {
  public:
   // Creates `data_dir` if needed and opens (or creates) its jobs.sqlite3. FAILED_PRECONDITION
-  // if another process holds the data directory or the schema is newer than this build's.
+  // if another process holds the database, the schema is newer than this build's, or the
+  // file is empty, not SQLite or not a luxbound store; DATA_LOSS if it is damaged
+  // (store_integrity.h). Every message names the file.
   static absl::StatusOr<std::unique_ptr<SqliteJobStore>> open(
       const std::filesystem::path& data_dir);
   ~SqliteJobStore() override;
@@ -42,9 +44,14 @@ class SqliteJobStore final : public JobStore {
   absl::Status remove(std::string_view id) override;
   absl::StatusOr<int64_t> remove_finished_before(absl::Time cutoff) override;
   absl::StatusOr<Recovery> recover_running(absl::Time now, int max_crash_requeues) override;
+  absl::Status probe_write() override;
+
+  // Fault injection for tests: the database may grow by at most `pages` more pages (new
+  // pages fail with SQLITE_FULL, as on a full disk); nullopt lifts the limit.
+  absl::Status limit_growth_for_testing(std::optional<int64_t> pages);
 
  private:
-  SqliteJobStore(SqliteDatabase db, int lock_fd) : db_(std::move(db)), lock_fd_(lock_fd) {}
+  explicit SqliteJobStore(SqliteDatabase db) : db_(std::move(db)) {}
 
   // A job_data column of a SUCCEEDED job (nullopt where NULL); `why` explains other states.
   absl::StatusOr<std::optional<std::string>> succeeded_job_data(std::string_view id,
@@ -60,7 +67,6 @@ class SqliteJobStore final : public JobStore {
 
   std::mutex mu_;
   SqliteDatabase db_;
-  int lock_fd_;
   bool full_sync_ = true;  // the connection's PRAGMA synchronous, guarded by mu_
 };
 

@@ -448,5 +448,34 @@ TEST_F(ServiceCliTest, MapWritesAPngOfAGridAndRefusesBadFlags) {
   }
 }
 
+// A result over the server's message limit (GetResult alone could never return it) comes
+// through `luxbound result`, which streams it (StreamResult).
+TEST_F(ServiceCliTest, AResultOverTheServersMessageLimitIsFetched) {
+  server_ = ServerProcess::start(
+      kServer,
+      {"--listen", "127.0.0.1:0", "--data-dir", dir_.str() + "/data-small-messages", "--workers",
+       "1", "--threads-per-job", "2", "--max-message-bytes", "4194304"},
+      dir_.str() + "/server-small-messages.log");
+  ASSERT_NE(server_, nullptr);
+  std::string scene = kSmallScene;
+  const std::string counts = "\"count_u\": 5, \"count_v\": 5";
+  scene.replace(scene.find(counts), counts.size(), "\"count_u\": 400, \"count_v\": 400");
+  const std::string big_grid = path("big-grid.json");
+  write_file(big_grid, scene);
+  const RunResult submitted = run({"submit", big_grid, "--target-relative", "0.5", "--wait"});
+  ASSERT_EQ(submitted.exit_code, 0) << submitted.err;
+  const std::string job = first_line(submitted.out);
+
+  const RunResult json = run({"result", job, "--format", "json"});
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  EXPECT_GT(json.out.size(), size_t{4} << 20);
+  const v1::SolveResult result = parse_result(json.out);
+  ASSERT_EQ(result.grids_size(), 1);
+  EXPECT_EQ(result.grids(0).cells_size(), 400 * 400);
+  const RunResult table = run({"result", job});
+  ASSERT_EQ(table.exit_code, 0) << table.err;
+  EXPECT_THAT(table.out, HasSubstr("1 grid (160000 points)"));
+}
+
 }  // namespace
 }  // namespace luxbound::client

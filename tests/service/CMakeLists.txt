@@ -9,6 +9,9 @@ function(luxbound_service_test name src)
 endfunction()
 
 luxbound_service_test(sqlite_job_store_test sqlite_job_store_test.cpp)
+luxbound_service_test(store_integrity_test store_integrity_test.cpp)
+luxbound_service_test(store_write_monitor_test store_write_monitor_test.cpp)
+luxbound_service_test(stream_result_rpc_test stream_result_rpc_test.cpp)
 luxbound_service_test(page_token_test page_token_test.cpp)
 luxbound_service_test(eta_test eta_test.cpp)
 luxbound_service_test(job_events_test job_events_test.cpp)
@@ -43,3 +46,23 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 luxbound_service_test(render_map_rpc_test render_map_rpc_test.cpp)
 target_link_libraries(render_map_rpc_test PRIVATE PkgConfig::OIIO)
+
+# End-to-end: a full disk (RLIMIT_FSIZE lowered and raised with prlimit, no root needed).
+luxbound_service_test(luxbound_server_disk_full_e2e_test luxbound_server_disk_full_e2e_test.cpp
+                      TIMEOUT 120)
+target_compile_definitions(luxbound_server_disk_full_e2e_test
+                           PRIVATE LUXBOUND_SERVER_PATH="$<TARGET_FILE:luxbound-server>")
+add_dependencies(luxbound_server_disk_full_e2e_test luxbound-server)
+
+# End-to-end: kill -9 at random moments with restarts (kill_restart_faults.h); a short run
+# here, the long one by hand: `build/bin/luxbound-fault-run --kills 20`.
+luxbound_service_test(kill_restart_faults_test kill_restart_faults_test.cpp TIMEOUT 180)
+target_compile_definitions(kill_restart_faults_test
+                           PRIVATE LUXBOUND_SERVER_PATH="$<TARGET_FILE:luxbound-server>")
+add_dependencies(kill_restart_faults_test luxbound-server)
+add_executable(luxbound-fault-run fault_run.cpp)
+target_link_libraries(luxbound-fault-run PRIVATE luxbound_service luxbound_flags)
+target_include_directories(luxbound-fault-run PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(luxbound-fault-run
+                           PRIVATE LUXBOUND_SERVER_PATH="$<TARGET_FILE:luxbound-server>")
+add_dependencies(luxbound-fault-run luxbound-server)
