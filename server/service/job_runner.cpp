@@ -153,7 +153,9 @@ void run_job(ClaimedJob claimed, const JobRunnerContext& context) {
       if (now - last_store_write >= kProgressStoreInterval) {
         last_store_write = now;
         if (absl::Status s = context.store->update_progress(id, progress); !s.ok()) {
-          log->warn("progress not stored: {}", s.ToString());
+          // An unwritable store (a full disk) is logged once, by the store's monitor.
+          log->log(absl::IsUnavailable(s) ? spdlog::level::debug : spdlog::level::warn,
+                   "progress not stored: {}", s.ToString());
         }
       }
       log->debug("round {}: {} elements, {} links, widest range {:.4g} lx, {:.0f}% met",

@@ -51,7 +51,10 @@ void WorkerPool::work() {
     absl::StatusOr<std::optional<ClaimedJob>> claimed = context_.store->claim_next(absl::Now());
     const bool ran = claimed.ok() && claimed->has_value();
     if (!claimed.ok()) {
-      spdlog::error("cannot claim a job: {}", claimed.status().ToString());
+      // An unwritable store (a full disk) is logged once, by the store's monitor.
+      spdlog::log(absl::IsUnavailable(claimed.status()) ? spdlog::level::debug
+                                                        : spdlog::level::err,
+                  "cannot claim a job: {}", claimed.status().ToString());
     } else if (ran) {
       run_job(**std::move(claimed), context_);
     }

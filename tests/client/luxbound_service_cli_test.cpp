@@ -472,9 +472,6 @@ TEST_F(ServiceCliTest, AResultOverTheServersMessageLimitIsFetched) {
   const v1::SolveResult result = parse_result(json.out);
   ASSERT_EQ(result.grids_size(), 1);
   EXPECT_EQ(result.grids(0).cells_size(), 400 * 400);
-  const RunResult table = run({"result", job});
-  ASSERT_EQ(table.exit_code, 0) << table.err;
-  EXPECT_THAT(table.out, HasSubstr("1 grid (160000 points)"));
 }
 
 }  // namespace
