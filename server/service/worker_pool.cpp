@@ -52,8 +52,7 @@ void WorkerPool::work() {
     const bool ran = claimed.ok() && claimed->has_value();
     if (!claimed.ok()) {
       // An unwritable store (a full disk) is logged once, by the store's monitor.
-      spdlog::log(absl::IsUnavailable(claimed.status()) ? spdlog::level::debug
-                                                        : spdlog::level::err,
+      spdlog::log(absl::IsUnavailable(claimed.status()) ? spdlog::level::debug : spdlog::level::err,
                   "cannot claim a job: {}", claimed.status().ToString());
     } else if (ran) {
       run_job(**std::move(claimed), context_);
