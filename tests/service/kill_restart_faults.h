@@ -1,8 +1,8 @@
 // The kill -9 fault run behind the "fault figures" of server/service/README.md: clients keep
 // submitting jobs (each with its own request_id, retried with the same one until a submission
 // is acknowledged) while the real luxbound-server is killed with SIGKILL at random moments
-// (mid-submission, mid-solve, mid-outcome write: wherever the moment falls) and restarted on
-// the same data directory and port. Afterwards every acknowledged request must have exactly
+// (aimed at a submission in flight, at an outcome about to be committed, or anywhere) and
+// restarted on the same data directory and port. Afterwards every acknowledged request must have exactly
 // one job, SUCCEEDED, with a result equal to the undisturbed in-process solve; then a SIGTERM
 // with a job running must drain within the grace. Used by kill_restart_faults_test (a few
 // kills, in ctest) and luxbound-fault-run (as many as asked).
@@ -43,7 +43,9 @@ struct FaultRunOptions {
 struct FaultRunReport {
   int kills = 0;
   int kills_with_submissions_in_flight = 0;
-  int requeued_after_kill = 0;     // "was RUNNING when the previous server stopped" lines
+  int requeued_after_kill = 0;  // "was RUNNING when the previous server stopped" lines
+  int kills_mid_solve = 0, jobs_killed_mid_solve = 0;                // fault_run::kill_moments
+  int kills_in_outcome_write = 0, jobs_killed_in_outcome_write = 0;  // solved, not yet stored
   int submit_attempts_failed = 0;  // RPC errors while the server was down or dying
   int acknowledged = 0;
   int jobs_listed = 0;
@@ -95,10 +97,84 @@ inline std::shared_ptr<grpc::Channel> fast_reconnect_channel(const std::string& 
   return grpc::CreateCustomChannel(address, grpc::InsecureChannelCredentials(), args);
 }
 
+// Returns once a line containing `what` is appended to the file (or at `end`).
+inline void wait_for_new_line(const std::string& path, const std::string& what,
+                              std::chrono::steady_clock::time_point end) {
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(0, std::ios::end);
+  std::string tail;
+  char buffer[4096];
+  while (std::chrono::steady_clock::now() < end) {
+    in.clear();
+    in.read(buffer, sizeof buffer);
+    const std::streamsize n = in.gcount();
+    if (n == 0) {
+      std::this_thread::yield();
+      continue;
+    }
+    tail.append(buffer, static_cast<size_t>(n));
+    if (tail.find(what) != std::string::npos) return;
+    if (tail.size() > what.size()) tail.erase(0, tail.size() - what.size());
+  }
+}
+
 inline int count_of(const std::string& text, const std::string& what) {
   int n = 0;
   for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
   return n;
+}
+
+// Where the kills fell, from the server log (appended to by every server of the run): a job
+// that a server logged as running, or as solved ("succeeded in": logged before its outcome's
+// commit), and that the next server found RUNNING and re-queued was killed mid-solve, or
+// between the end of its solve and the commit of its outcome (the result write).
+struct KillMoments {
+  int kills_mid_solve = 0, jobs_mid_solve = 0;
+  int kills_in_outcome_write = 0, jobs_in_outcome_write = 0;
+};
+
+inline std::string job_of(const std::string& line) {
+  const size_t at = line.find(" jobs/");
+  if (at == std::string::npos) return "";
+  const size_t end = line.find(':', at);
+  return end == std::string::npos ? "" : line.substr(at + 1, end - at - 1);
+}
+
+inline KillMoments kill_moments(const std::string& log) {
+  constexpr const char* kRequeued = "was RUNNING when the previous server stopped";
+  // A server's recovery lines come before its "serving on": so each stretch from one
+  // "serving on" to the next holds a server's lines, then its successor's recovery.
+  std::vector<std::vector<std::string>> stretches(1);
+  std::istringstream in(log);
+  for (std::string line; std::getline(in, line);) {
+    if (line.find("luxbound-server: serving on ") != std::string::npos) stretches.emplace_back();
+    stretches.back().push_back(line);
+  }
+  KillMoments moments;
+  for (const std::vector<std::string>& stretch : stretches) {
+    std::map<std::string, std::string> last;  // job -> its last line before the kill
+    int solving = 0, writing = 0;
+    for (const std::string& line : stretch) {
+      const std::string job = job_of(line);
+      if (job.empty()) continue;
+      if (line.find(kRequeued) == std::string::npos) {
+        last[job] = line;
+        continue;
+      }
+      const auto found = last.find(job);
+      if (found == last.end()) continue;
+      if (found->second.find(": succeeded in ") != std::string::npos) {
+        ++writing;
+      } else if (found->second.find(": running: attempt") != std::string::npos) {
+        ++solving;
+      }
+    }
+    moments.kills_mid_solve += solving > 0;
+    moments.jobs_mid_solve += solving;
+    moments.kills_in_outcome_write += writing > 0;
+    moments.jobs_in_outcome_write += writing;
+  }
+  return moments;
 }
 
 }  // namespace fault_run
@@ -170,9 +246,14 @@ inline FaultRunReport run_kill_restart_faults(const FaultRunOptions& options) {
   for (int k = 0; k < options.kills; ++k) {
     std::uniform_real_distribution<double> gap(options.min_gap_s, options.max_gap_s);
     std::this_thread::sleep_for(std::chrono::duration<double>(gap(random)));
-    if (k % 2 == 0) {  // every other kill aims at a submission in flight (for up to 1 s)
-      const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+    // A third of the kills aim at a submission in flight, a third at an outcome's commit
+    // (just after a "succeeded in" line, which the runner logs before it stores the
+    // outcome), each for up to 1 s; the rest fall where the pause ends.
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+    if (k % 3 == 0) {
       while (in_flight == 0 && std::chrono::steady_clock::now() < end) std::this_thread::yield();
+    } else if (k % 3 == 1) {
+      fault_run::wait_for_new_line(log_path, ": succeeded in ", end);
     }
     if (in_flight > 0) ++report.kills_with_submissions_in_flight;
     server->signal(SIGKILL);
@@ -265,8 +346,14 @@ inline FaultRunReport run_kill_restart_faults(const FaultRunOptions& options) {
   } else {
     report.problems.push_back("the SIGTERM job did not start");
   }
-  report.requeued_after_kill = fault_run::count_of(fault_run::read_text(log_path),
-                                                   "was RUNNING when the previous server stopped");
+  const std::string log = fault_run::read_text(log_path);
+  report.requeued_after_kill =
+      fault_run::count_of(log, "was RUNNING when the previous server stopped");
+  const fault_run::KillMoments moments = fault_run::kill_moments(log);
+  report.kills_mid_solve = moments.kills_mid_solve;
+  report.jobs_killed_mid_solve = moments.jobs_mid_solve;
+  report.kills_in_outcome_write = moments.kills_in_outcome_write;
+  report.jobs_killed_in_outcome_write = moments.jobs_in_outcome_write;
   return report;
 }
 
@@ -275,6 +362,9 @@ inline void print_fault_report(const FaultRunOptions& options, const FaultRunRep
               options.min_gap_s, options.max_gap_s, options.clients);
   std::printf("| kills with submissions in flight | %d |\n", r.kills_with_submissions_in_flight);
   std::printf("| running jobs re-queued by the restarts | %d |\n", r.requeued_after_kill);
+  std::printf("| kills mid-solve (jobs) | %d (%d) |\n", r.kills_mid_solve, r.jobs_killed_mid_solve);
+  std::printf("| kills between a solve's end and its outcome's commit (jobs) | %d (%d) |\n",
+              r.kills_in_outcome_write, r.jobs_killed_in_outcome_write);
   std::printf("| submission attempts that failed (retried, same request_id) | %d |\n",
               r.submit_attempts_failed);
   std::printf("| acknowledged jobs | %d (jobs listed: %d) |\n", r.acknowledged, r.jobs_listed);
