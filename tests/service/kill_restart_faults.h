@@ -2,10 +2,10 @@
 // submitting jobs (each with its own request_id, retried with the same one until a submission
 // is acknowledged) while the real luxbound-server is killed with SIGKILL at random moments
 // (aimed at a submission in flight, at an outcome about to be committed, or anywhere) and
-// restarted on the same data directory and port. Afterwards every acknowledged request must have exactly
-// one job, SUCCEEDED, with a result equal to the undisturbed in-process solve; then a SIGTERM
-// with a job running must drain within the grace. Used by kill_restart_faults_test (a few
-// kills, in ctest) and luxbound-fault-run (as many as asked).
+// restarted on the same data directory and port. Afterwards every acknowledged request must
+// have exactly one job, SUCCEEDED, with a result equal to the undisturbed in-process solve;
+// then a SIGTERM with a job running must drain within the grace. Used by
+// kill_restart_faults_test (a few kills, in ctest) and luxbound-fault-run (as many as asked).
 #pragma once
 
 #include <algorithm>
