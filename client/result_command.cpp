@@ -1,5 +1,6 @@
 #include "client/result_command.h"
 
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -37,7 +38,9 @@ grpc::Status get_result_unary(Stub& stub, const std::string& name, v1::SolveResu
 // StreamResult, so that a result of any size arrives (GetResult is one message, limited by
 // the server's --max-message-bytes); GetResult for a server that predates it.
 grpc::Status get_result(Stub& stub, const std::string& name, v1::SolveResult* result) {
-  grpc::ClientContext context;  // no deadline: a large result takes what it takes
+  grpc::ClientContext context;
+  // Longer than a unary call's: 2 GiB at a slow 4 MB/s still fits, a hung server does not.
+  context.set_deadline(std::chrono::system_clock::now() + std::chrono::minutes(10));
   v1::GetResultRequest request;
   request.set_name(name);
   std::unique_ptr<grpc::ClientReader<v1::ResultChunk>> reader =
