@@ -1,5 +1,6 @@
 #!/bin/sh
-# Time to a guaranteed relative width on the demo office's work plane, per guaranteed criterion:
+# Time to a guaranteed relative width on the demo office's work plane, per guaranteed criterion
+# and, for the exhaustive criterion, per scheme of interreflection bounds (constant, residual):
 # `luxbound solve --demo --target-relative R` on every core, until all 84 points meet R or the
 # time cap ends the solve. Writes OUT_DIR/time_to_target.md. `make bench` runs it.
 # Usage: bench/time_to_target.sh LUXBOUND_BINARY OUT_DIR [TARGET [MAX_SECONDS]]
@@ -22,16 +23,19 @@ trap 'rm -rf "$tmp"' EXIT
   echo "- date: $(date -u '+%Y-%m-%d %H:%M:%S UTC')"
   echo "- machine: $threads hardware threads (nproc), $(uname -m)"
   echo "- source: git $(git -C "$(dirname "$0")/.." rev-parse --short HEAD 2>/dev/null || echo unknown)"
-  echo "- every run: \`luxbound solve --demo --target-relative $target --criterion C --threads $threads --max-seconds $max_seconds\`; *time* is the solve's own (the summary's), *met* whether all 84 points met the target, *largest* the largest width / upper over the points at the end"
+  echo "- every run: \`luxbound solve --demo --target-relative $target --criterion C --scheme S --threads $threads --max-seconds $max_seconds\`; *time* is the solve's own (the summary's), *met* whether all 84 points met the target, *largest* the largest width / upper over the points at the end"
   echo
-  echo "| criterion | met | time (s) | elements | links | peak memory (MiB) | largest width / upper | stop |"
-  echo "|---|---|---:|---:|---:|---:|---:|---|"
+  echo "| criterion | scheme | met | time (s) | elements | links | peak memory (MiB) | largest width / upper | stop |"
+  echo "|---|---|---|---:|---:|---:|---:|---:|---|"
 } > "$table"
 
-for criterion in exhaustive linear simple certified; do
-  echo "time_to_target: $criterion, target $target, up to $max_seconds s" >&2
+for run in exhaustive:constant exhaustive:residual linear:constant simple:constant \
+  certified:constant; do
+  criterion=${run%:*}
+  scheme=${run#*:}
+  echo "time_to_target: $criterion, $scheme scheme, target $target, up to $max_seconds s" >&2
   "$luxbound" solve --demo --target-relative "$target" --criterion "$criterion" \
-    --threads "$threads" --max-seconds "$max_seconds" > "$tmp/out.txt" 2> /dev/null
+    --scheme "$scheme" --threads "$threads" --max-seconds "$max_seconds" > "$tmp/out.txt" 2> /dev/null
   # "solved with criterion C in T s: E elements, L links, R refinement rounds, ..., peak memory M MiB"
   solved=$(grep '^solved with criterion' "$tmp/out.txt")
   time_s=$(echo "$solved" | sed -n 's/.* in \([0-9.]*\) s: .*/\1/p')
@@ -46,6 +50,6 @@ for criterion in exhaustive linear simple certified; do
     met=no
     stop=$(sed -n 's/^targets (.*): NOT all met: \([^;]*\).*/\1/p' "$tmp/out.txt")
   fi
-  echo "| $criterion | $met | $time_s | $elements | $links | $memory | $largest | $stop |" >> "$table"
+  echo "| $criterion | $scheme | $met | $time_s | $elements | $links | $memory | $largest | $stop |" >> "$table"
 done
 echo "wrote $table" >&2

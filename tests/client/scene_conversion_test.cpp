@@ -124,6 +124,7 @@ TEST(ToEngineTargets, DefaultsComeFromTheEngine) {
   EXPECT_FALSE(targets->max_width_lux.has_value());
   EXPECT_FALSE(targets->max_relative_width.has_value());
   EXPECT_EQ(targets->criterion, Criterion::kExhaustive);
+  EXPECT_EQ(targets->scheme, Scheme::kConstant);
   EXPECT_EQ(targets->budget.max_elements, defaults.max_elements);
   EXPECT_EQ(targets->budget.max_links, defaults.max_links);
   EXPECT_EQ(targets->budget.max_seconds, defaults.max_seconds);
@@ -143,6 +144,7 @@ TEST(ToEngineTargets, CopiesGivenValues) {
   proto.set_max_width_lux(5);
   proto.set_max_relative_width(0.05);
   proto.set_criterion(v1::CRITERION_CERTIFIED);
+  proto.set_scheme(v1::SCHEME_RESIDUAL);
   proto.mutable_budget()->set_max_elements(10);
   proto.mutable_budget()->set_max_seconds(2.5);
   proto.mutable_outputs()->add_surfaces("floor");
@@ -153,6 +155,7 @@ TEST(ToEngineTargets, CopiesGivenValues) {
   EXPECT_EQ(targets->max_width_lux, 5);
   EXPECT_EQ(targets->max_relative_width, 0.05);
   EXPECT_EQ(targets->criterion, Criterion::kCertified);
+  EXPECT_EQ(targets->scheme, Scheme::kResidual);
   EXPECT_EQ(targets->budget.max_elements, 10);
   EXPECT_EQ(targets->budget.max_links, Budget{}.max_links);
   EXPECT_EQ(targets->budget.max_seconds, 2.5);

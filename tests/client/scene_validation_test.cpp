@@ -180,6 +180,7 @@ TEST(ValidateTargets, ReportsEveryProblem) {
   targets.set_max_width_lux(-1);
   targets.set_max_relative_width(1.5);
   targets.set_criterion(static_cast<v1::Criterion>(42));
+  targets.set_scheme(static_cast<v1::Scheme>(7));
   targets.mutable_budget()->set_max_elements(-1);
   targets.mutable_budget()->set_max_seconds(std::nan(""));
   targets.mutable_budget()->set_max_memory_bytes(-8);
@@ -192,6 +193,7 @@ TEST(ValidateTargets, ReportsEveryProblem) {
       ElementsAre("max_width_lux: -1 is not positive, must be > 0",
                   "max_relative_width: 1.5 is outside (0, 1]",
                   "criterion: 42 is not a valid criterion",
+                  "scheme: 7 is not a valid scheme",
                   "budget.max_elements: -1 is negative, must be >= 0 (0 means the default)",
                   "budget.max_seconds: NaN is not a finite number",
                   "budget.max_memory_bytes: -8 is negative, must be >= 0 (0 means the default)",
