@@ -9,7 +9,7 @@
 namespace luxbound {
 
 struct KnapsackItem {
-  double b = 0;             // the source's radiosity upper bound
+  double b = 0;                 // the source's radiosity upper bound
   double f_min = 0, f_max = 0;  // the link's form-factor bounds
 };
 

@@ -1,10 +1,10 @@
 // What each leaf element gathers through links with linear bounds (MATH.md 2f): one term per
 // such link into the leaf or into an ancestor, with the link's bounds evaluated on the leaf
-// itself as affine functions, given by their values at the leaf's vertices. Much narrower than the link's own range on a leaf deep below its
-// receiver, and summed vertex by vertex they keep what constant ranges lose: one link's F
-// rising across the leaf where another's falls. Kept per leaf and rebuilt only where the links
-// above a leaf changed. Links without linear bounds have one range for their whole receiver,
-// and the bound sweeps read it there.
+// itself as affine functions, given by their values at the leaf's vertices. Much narrower than the
+// link's own range on a leaf deep below its receiver, and summed vertex by vertex they keep what
+// constant ranges lose: one link's F rising across the leaf where another's falls. Kept per leaf
+// and rebuilt only where the links above a leaf changed. Links without linear bounds have one range
+// for their whole receiver, and the bound sweeps read it there.
 #pragma once
 
 #include <array>

@@ -408,6 +408,11 @@ ResidualRanges ResidualScheme::ranges() const {
   out.points.resize(in_.points.size());
   for (size_t p = 0; p < in_.points.size(); ++p) out.points[p] = point_range(p);
   out.form_factor_evaluations = evaluations_.load();
+  int64_t terms = 0;
+  for (const auto& items : items_) terms += static_cast<int64_t>(items.size());
+  out.peak_bytes = terms * static_cast<int64_t>(sizeof(ErrorItem)) +
+                   static_cast<int64_t>(n * (2 * sizeof(LinearField) + 6 * sizeof(double) +
+                                             3 * sizeof(Range) + sizeof(std::vector<ErrorItem>)));
   out.complete = true;
   return out;
 }

@@ -50,6 +50,7 @@ struct ResidualRanges {
   // leaves the width of their residual enclosure (what splitting the leaf narrows).
   std::vector<double> slope, residual_width;
   int64_t form_factor_evaluations = 0;
+  int64_t peak_bytes = 0;  // the most the pass held at once (its per-element and per-term tables)
 };
 
 ResidualRanges residual_ranges(const ResidualInputs& in, const ResidualOptions& options);

@@ -193,6 +193,7 @@ class Solver {
   // Per element, from the last residual pass (MATH.md 6f): the slope of its radiosity
   // estimate and, for leaves, the width of their residual enclosure.
   std::vector<double> residual_slope_, residual_width_;
+  int64_t residual_bytes_ = 0;  // what the last residual pass held at its peak
   SolveStats stats_;
   // Counted from parallel link computations; copied into the stats with the results.
   mutable std::atomic<int64_t> form_factor_evaluations_{0}, shaft_tests_{0};
@@ -673,6 +674,7 @@ void Solver::apply_residual_scheme(int grid) {
     x.b_leaf_width = x.b_max - x.b_min;
   }
   residual_points_ = r.points;
+  residual_bytes_ = r.peak_bytes;
   residual_slope_ = r.slope;
   residual_width_ = r.residual_width;
 }
@@ -832,8 +834,11 @@ std::optional<StopReason> Solver::spent_budget(int64_t planned_links) const {
       memory_.terms_per_element * static_cast<int64_t>(sizeof(GatherTerm));
   const int64_t link_bytes = sizeof(Link) + 5 * sizeof(int) + 4 * sizeof(double) +
                              (method_ == BoundMethod::kLinear ? sizeof(FormFactorBounds) + 16 : 0);
+  // The residual scheme's pass frees what it holds, so it is not in the resident size measured
+  // between rounds; it grows with the links, like the last pass's.
   const int64_t bytes = memory_.resident_bytes + (elements - memory_.elements) * element_bytes +
-                        (links - memory_.links) * link_bytes + memory_.candidate_bytes;
+                        (links - memory_.links) * link_bytes + memory_.candidate_bytes +
+                        residual_bytes_;
   // Time: what the planned links will take to compute, at the last round's rate per link, and
   // the bound iterations still to come: the final, tighter one (about two of a round's) and,
   // with planned links, the next round's.
@@ -1023,7 +1028,8 @@ bool Solver::refine_round(const SolveResult& current) {
       largest = std::max(largest, score);
       scored.push_back({score, -1 - static_cast<int>(e)});
     }
-  } else if (method_ == BoundMethod::kLinear) {
+  }
+  if (method_ == BoundMethod::kLinear) {
     const auto& el = tree_.elements();
     for (size_t e = 0; e < el.size(); ++e) {
       if (!el[e].leaf() || !(weight[e] > 0)) continue;
