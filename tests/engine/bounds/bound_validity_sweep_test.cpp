@@ -102,10 +102,12 @@ TEST(BoundValiditySweep, NoGuaranteedMethodIsViolated) {
       const PointFormFactor f =
           point_form_factor(p, receiver->normal, *emitter, Derivatives::kNone);
       // F is discontinuous where the receiver touches the emitter: bounds flagged `contact`
-      // hold beside the contact line (the samples 1e-9 from it), not on it, where F drops to
-      // 0 within a rounding distance of the emitter's plane.
+      // hold beside the contact line (the samples 1e-9 from it), not on it: not at points of
+      // the emitter, nor in its plane (a line of the receiver, where the emitter is seen
+      // edge-on and F is 0 up to rounding).
       if (f.singular) continue;
       const bool on_contact_line =
+          std::fabs(dot(emitter->normal, p - emitter->vertices[0])) <= line_width ||
           distance_point_polygon(p, emitter->vertices, emitter->normal) <= line_width;
       for (BoundMethod m : kMethods) {
         const FormFactorBounds& b = bounds[m];
