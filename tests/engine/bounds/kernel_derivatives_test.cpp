@@ -248,13 +248,17 @@ TEST(KernelDerivatives, InterpolationEnclosureHoldsOverDenseSamples) {
   RandomGeometry g(31337);
   const int n = env_count("LUXBOUND_INTERPOLATION_PAIRS", 20000);
   int pairs = 0;
-  double worst = 0;
+  double worst = 0, worst_split = 0, split_ratio_sum = 0;
   for (int i = 0; pairs < n; ++i) {
     ConvexPolygon r, s;
     if (!smooth_pair(g, i, r, s)) continue;
     const double bound = interpolation_error_bound(r, s);
     if (!std::isfinite(bound)) continue;
     ++pairs;
+    // With the source split for the bound: never wider, and it holds too.
+    const double split = curvature_coefficient(r, s, 2) * interpolation_sigma2(r);
+    ASSERT_LE(split, bound * (1 + 1e-12));
+    split_ratio_sum += split / bound;
     const auto& v = r.vertices;
     std::vector<double> fv;
     double rounding = 0;
@@ -280,13 +284,17 @@ TEST(KernelDerivatives, InterpolationEnclosureHoldsOverDenseSamples) {
         }
         const PointFormFactor f = point_form_factor(y, r.normal, s, Derivatives::kNone);
         const double error = std::fabs(f.F - interpolated);
-        ASSERT_LE(error, bound + 2 * (rounding + f.abs_error))
+        ASSERT_LE(error, split + 2 * (rounding + f.abs_error))
             << "pair " << i << " sample " << a << "," << b;
         if (bound > 0) worst = std::max(worst, error / bound);
+        if (split > 0) worst_split = std::max(worst_split, error / split);
       }
     }
   }
-  std::printf("%d pairs: largest |F - I F| / bound %.3f\n", pairs, worst);
+  std::printf(
+      "%d pairs: largest |F - I F| / bound %.3f (with the source split twice %.3f, "
+      "that bound %.3f of the undivided one on average)\n",
+      pairs, worst, worst_split, split_ratio_sum / pairs);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 #include "src/math/polygon_distance.h"
 
@@ -130,6 +131,51 @@ double interpolation_sigma2(const ConvexPolygon& receiver) {
   const Vec3 e1 = v[1] - v[0], e2 = v[3] - v[0], skew = v[2] - v[1] - e2;
   if (max_abs(skew) > 1e-9 * receiver.diameter) return kInf;  // not a parallelogram
   return (1 + kRounding) * (dot(e1, e1) + dot(e2, e2)) / 4;
+}
+
+namespace {
+
+ConvexPolygon piece(std::vector<Vec3> v, const Vec3& normal) {
+  ConvexPolygon p;
+  p.normal = normal;
+  for (size_t i = 1; i + 1 < v.size(); ++i)
+    p.area += 0.5 * norm(cross(v[i] - v[0], v[i + 1] - v[0]));
+  for (const Vec3& a : v)
+    for (const Vec3& b : v) p.diameter = std::max(p.diameter, norm(a - b));
+  p.vertices = std::move(v);
+  return p;
+}
+
+// The four children of the element tree's midpoint subdivision.
+std::vector<ConvexPolygon> midpoint_pieces(const ConvexPolygon& s) {
+  const auto& v = s.vertices;
+  auto mid = [](const Vec3& a, const Vec3& b) { return (a + b) * 0.5; };
+  if (v.size() == 3) {
+    const Vec3 m01 = mid(v[0], v[1]), m12 = mid(v[1], v[2]), m20 = mid(v[2], v[0]);
+    return {piece({v[0], m01, m20}, s.normal), piece({m01, v[1], m12}, s.normal),
+            piece({m20, m12, v[2]}, s.normal), piece({m01, m12, m20}, s.normal)};
+  }
+  const Vec3 m01 = mid(v[0], v[1]), m12 = mid(v[1], v[2]), m23 = mid(v[2], v[3]),
+             m30 = mid(v[3], v[0]), c = (v[0] + v[1] + v[2] + v[3]) / 4.0;
+  return {piece({v[0], m01, c, m30}, s.normal), piece({m01, v[1], m12, c}, s.normal),
+          piece({c, m12, v[2], m23}, s.normal), piece({m30, c, m23, v[3]}, s.normal)};
+}
+
+}  // namespace
+
+double curvature_coefficient(const ConvexPolygon& receiver, const ConvexPolygon& source,
+                             int depth) {
+  const double whole =
+      (1 + kRounding) * 0.5 * source.area * receiver_hessian_bound(pair_extent(receiver, source));
+  if (depth <= 0 || !std::isfinite(whole) ||
+      (source.vertices.size() != 3 && source.vertices.size() != 4)) {
+    return whole;
+  }
+  double split = 0;
+  for (const ConvexPolygon& p : midpoint_pieces(source)) {
+    split += curvature_coefficient(receiver, p, depth - 1);
+  }
+  return std::min(whole, (1 + kRounding) * split);
 }
 
 double interpolation_error_bound(const ConvexPolygon& receiver, const ConvexPolygon& source) {

@@ -54,6 +54,12 @@ double receiver_hessian_bound(const PairExtent& e);
 // +infinity for other quads (their bilinear map does not reproduce linear functions).
 double interpolation_sigma2(const ConvexPolygon& receiver);
 
+// (1/2) A_S H, or where the source is large next to its distance the smaller sum of
+// (1/2) A_j H(R, S_j) over the pieces of a midpoint subdivision of S (up to `depth` levels;
+// triangles and quads only): F is the sum of the pieces' F_j, each with its own r_min, so
+// |F - I F| <= this times sigma^2 on R. +infinity unless the undivided pair is smooth.
+double curvature_coefficient(const ConvexPolygon& receiver, const ConvexPolygon& source, int depth);
+
 // |F(y) - (I F)(y)| <= (1/2) A_S H sigma^2 for every y in R, with H = receiver_hessian_bound,
 // for an unoccluded link (Taylor's theorem along each segment y - v_i, which stays in R);
 // +infinity where the curvature bound does not apply.

@@ -25,6 +25,9 @@ constexpr double kEstimateTolerance = 1e-6;
 // radiosity; every iterate is valid.
 constexpr double kSweepTolerance = 1e-9;
 constexpr int kMaxSweeps = 2000;
+// Levels of midpoint subdivision of a source for its curvature bound (kernel_derivatives.h):
+// on random pairs two levels halve the bound on average.
+constexpr int kSourceSplits = 2;
 // Outward allowance for the rounding of the sums below (each a few thousand terms at most
 // of well-scaled products): far below any width a user asks for.
 constexpr double kSumRounding = 1e-10;
@@ -215,7 +218,7 @@ void ResidualScheme::residual_of_leaf(size_t k) {
     }
     evaluations_.fetch_add(static_cast<int64_t>(np), std::memory_order_relaxed);
     const PairExtent pair = pair_extent(r, s.poly);
-    const double curvature_here = 0.5 * s.poly.area * receiver_hessian_bound(pair);
+    const double curvature_here = curvature_coefficient(r, s.poly, kSourceSplits);
     // The second-order moment bound where it is clearly better than the first-order one at
     // the link's largest F (which the knapsack usually cuts further).
     const double second_order =
@@ -245,8 +248,7 @@ void ResidualScheme::residual_of_leaf(size_t k) {
       double lo = l.f_min, hi = l.f_max;
       // sup and inf over the triangle of F - (interpolant of f_at), from F's range.
       double up = hi - corner_lo, down = lo - corner_hi;
-      const double bend =
-          0.5 * s.poly.area * receiver_hessian_bound(pair_extent(tri, s.poly)) * sigma2[t];
+      const double bend = curvature_coefficient(tri, s.poly, 1) * sigma2[t];
       if (!(bend <= 0.25 * (up - down))) {
         const auto fb = form_factor_bounds(tri, s.poly, o_.method);
         if (fb.ok()) {
