@@ -107,8 +107,8 @@ TEST(ResidualScheme, NarrowerThanTheConstantSchemeWhereAllLinksAreFar) {
       EXPECT_LE(q.lower, c.upper) << "cell " << i;
       EXPECT_GE(q.upper, c.lower) << "cell " << i;
     }
-    // Measured 0.96x at 300 elements and 0.61x at 1200 (the residual width falls about like
-    // h^1.45 here, the constant one like h^0.8).
+    // Measured 0.96x at 300 elements and 0.58x at 1200 (the residual width falls about like
+    // h^1.5 here, the constant one like h^0.8).
     if (budget == 1200) {
       EXPECT_LT(wr, 0.75 * wc);
     }
