@@ -3,9 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "luxbound/polygon.h"
+#include "luxbound/scene.h"
 
 namespace luxbound::testing {
 
@@ -13,6 +16,16 @@ inline ConvexPolygon polygon(const std::vector<Vec3>& v) {
   auto p = make_convex_polygon(v);
   EXPECT_TRUE(p.ok()) << p.status();
   return p.ok() ? *p : ConvexPolygon{};
+}
+
+// A one-polygon surface with reflectance rho and exitance m (lm/m^2).
+inline Surface surface(std::string id, const std::vector<Vec3>& v, double rho, double m) {
+  Surface s;
+  s.id = std::move(id);
+  s.polygons.push_back(polygon(v));
+  s.reflectance = rho;
+  s.exitance_lm_per_m2 = m;
+  return s;
 }
 
 }  // namespace luxbound::testing

@@ -15,32 +15,30 @@ namespace luxbound {
 namespace {
 
 using testing::polygon;
-
-Surface surface(std::string id, std::vector<Vec3> v, double rho, double m) {
-  Surface s;
-  s.id = std::move(id);
-  s.polygons.push_back(polygon(v));
-  s.reflectance = rho;
-  s.exitance_lm_per_m2 = m;
-  return s;
-}
+using testing::surface;
 
 // Two 3 x 3 m plates 2 m apart facing each other, a luminous ceiling that also reflects and
 // a reflecting floor: no contact, no occlusion, only far links, where the residual scheme is
 // second order.
+// A count_u x count_v work-plane grid facing up.
+CalculationGrid work_plane(const Vec3& origin, double size_u, double size_v, int count_u,
+                           int count_v) {
+  CalculationGrid g;
+  g.id = "work_plane";
+  g.origin = origin;
+  g.edge_u = {size_u, 0, 0};
+  g.edge_v = {0, size_v, 0};
+  g.count_u = count_u;
+  g.count_v = count_v;
+  g.normal = {0, 0, 1};
+  return g;
+}
+
 Scene facing_plates() {
   Scene s;
   s.surfaces.push_back(surface("floor", {{0, 0, 0}, {3, 0, 0}, {3, 3, 0}, {0, 3, 0}}, 0.7, 0));
   s.surfaces.push_back(surface("ceiling", {{0, 3, 2}, {3, 3, 2}, {3, 0, 2}, {0, 0, 2}}, 0.7, 500));
-  CalculationGrid g;
-  g.id = "work_plane";
-  g.origin = {0.25, 0.25, 0.8};
-  g.edge_u = {2.5, 0, 0};
-  g.edge_v = {0, 2.5, 0};
-  g.count_u = 5;
-  g.count_v = 5;
-  g.normal = {0, 0, 1};
-  s.grids.push_back(g);
+  s.grids.push_back(work_plane({0.25, 0.25, 0.8}, 2.5, 2.5, 5, 5));
   return s;
 }
 
@@ -58,15 +56,7 @@ Scene panel_room(double panel_exitance = 3000) {
   const double h = c - 0.01;
   s.surfaces.push_back(
       surface("panel", {{1.5, 1, h}, {1.5, 2, h}, {2.5, 2, h}, {2.5, 1, h}}, 0, panel_exitance));
-  CalculationGrid g;
-  g.id = "work_plane";
-  g.origin = {0.5, 0.5, 0.8};
-  g.edge_u = {3, 0, 0};
-  g.edge_v = {0, 2, 0};
-  g.count_u = 6;
-  g.count_v = 4;
-  g.normal = {0, 0, 1};
-  s.grids.push_back(g);
+  s.grids.push_back(work_plane({0.5, 0.5, 0.8}, 3, 2, 6, 4));
   return s;
 }
 

@@ -17,6 +17,7 @@ namespace luxbound {
 namespace {
 
 using testing::polygon;
+using testing::surface;
 
 // Both schemes of interreflection bounds (MATH.md 4 and 6).
 class SolverHardCases : public ::testing::TestWithParam<Scheme> {};
@@ -25,15 +26,6 @@ struct Case {
   Scene scene;
   std::vector<double> exact;  // per point, lux
 };
-
-Surface surface(std::string id, std::vector<Vec3> v, double rho, double m) {
-  Surface s;
-  s.id = std::move(id);
-  s.polygons.push_back(polygon(v));
-  s.reflectance = rho;
-  s.exitance_lm_per_m2 = m;
-  return s;
-}
 
 void add_points(Case& c, const std::vector<Vec3>& at, const Vec3& normal) {
   const ConvexPolygon& lum = c.scene.surfaces[0].polygons[0];
