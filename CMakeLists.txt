@@ -17,6 +17,8 @@ add_library(luxbound_flags INTERFACE)
 target_compile_options(luxbound_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                                                 -ffp-contract=off -fno-fast-math)
 
+include(cmake/sanitizers.cmake)
+
 find_package(absl CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
@@ -26,7 +28,9 @@ add_subdirectory(proto)
 add_subdirectory(server)
 add_subdirectory(client)
 add_subdirectory(tests)
+add_subdirectory(fuzz)
 option(LUXBOUND_BENCH "Build the Google Benchmark programs" ON)
 if(LUXBOUND_BENCH)
   add_subdirectory(bench)
 endif()
+include(cmake/sanitize_tests.cmake)

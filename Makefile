@@ -7,7 +7,7 @@ SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 # Size of the bound-validity sweep that ctest runs (random receiver/emitter pairs).
 LUXBOUND_SWEEP_PAIRS ?= 100000
 
-.PHONY: deps configure build test bench demo clean
+.PHONY: deps configure build test bench demo clean fuzz-configure fuzz sanitize load
 
 # Installs only what is missing, so a second run does nothing.
 deps:
@@ -26,9 +26,16 @@ configure:
 build: configure
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
+# Then, unless SANITIZE=0, the sanitizer tests and a short fuzz run in the clang tree.
+SANITIZE ?= 1
+TEST_FUZZ_SECONDS ?= 5
 test: deps build
 	cd $(BUILD_DIR) && LUXBOUND_SWEEP_PAIRS=$(LUXBOUND_SWEEP_PAIRS) \
 	  ctest --output-on-failure -j $(JOBS)
+ifeq ($(SANITIZE),1)
+	$(MAKE) sanitize
+	$(MAKE) fuzz FUZZ_SECONDS=$(TEST_FUZZ_SECONDS)
+endif
 
 # The built-in office scene through a local server (deploy/demo.sh: a temporary data
 # directory, progress streamed, the per-surface table and the EN 12464-1 verdict); the
@@ -52,5 +59,33 @@ bench: deps
 	$(BENCH_DIR)/bin/luxbound-bench-scaling --sizes 1,2,4,6,12,23 --max-seconds 60 \
 	  --compare-up-to 6 --out bench/results
 
+# The load generator against a local luxbound-server (bench/README.md): 10, 50 and 200
+# concurrent clients, then WatchJob streams held at once; stops by itself (--max-seconds).
+load: build
+	$(BUILD_DIR)/bin/luxbound-load $(LOAD_ARGS)
+
+# One clang tree for the libFuzzer targets and the ASan + UBSan tests (fuzz/README.md):
+# -O1 keeps assertions on; line tables are enough for the sanitizers' stack traces.
+FUZZ_DIR ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS := scene_json_fuzzer obj_import_fuzzer ff_request_fuzzer service_request_fuzzer
+# The bound-validity sweep under the sanitizers (the gcc tree runs LUXBOUND_SWEEP_PAIRS).
+SANITIZE_SWEEP_PAIRS ?= 10000
+
+fuzz-configure: deps
+	cmake -S . -B $(FUZZ_DIR) -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 \
+	  -DLUXBOUND_FUZZ=ON -DLUXBOUND_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only"
+
+# Runs each fuzz target for FUZZ_SECONDS (the corpus grows in $(FUZZ_DIR)/fuzz-corpus).
+fuzz: fuzz-configure
+	cmake --build $(FUZZ_DIR) -j $(JOBS) --target $(FUZZ_TARGETS)
+	sh fuzz/run.sh $(FUZZ_DIR) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+
+sanitize: fuzz-configure
+	cmake --build $(FUZZ_DIR) -j $(JOBS) --target sanitize-tests
+	cd $(FUZZ_DIR) && LUXBOUND_SWEEP_PAIRS=$(SANITIZE_SWEEP_PAIRS) \
+	  ctest --output-on-failure -j $(JOBS) -E _NOT_BUILT
+
 clean:
-	rm -rf $(BUILD_DIR) $(BENCH_DIR)
+	rm -rf $(BUILD_DIR) $(BENCH_DIR) $(FUZZ_DIR)

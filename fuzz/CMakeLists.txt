@@ -1,0 +1,34 @@
+# libFuzzer targets (fuzz/README.md). Every target is built twice:
+# - <name>_replay, in every tree: the target's code with replay_main.cpp, run by ctest on its
+#   seed corpus (fuzz/corpus/<name>) and the inputs of every crash found (tests/fuzz/<name>);
+# - <name>, with LUXBOUND_FUZZ only: the libFuzzer binary that `make fuzz` runs.
+# SOURCES: more sources to compile in; LIBS: the libraries to link.
+function(luxbound_fuzz_target name src)
+  cmake_parse_arguments(PARSE_ARGV 2 ARG "" "" "SOURCES;LIBS")
+  set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  if(EXISTS ${PROJECT_SOURCE_DIR}/tests/fuzz/${name})
+    list(APPEND inputs ${PROJECT_SOURCE_DIR}/tests/fuzz/${name})
+  endif()
+  add_executable(${name}_replay ${src} ${ARG_SOURCES} replay_main.cpp)
+  target_link_libraries(${name}_replay PRIVATE ${ARG_LIBS} luxbound_flags)
+  target_include_directories(${name}_replay PRIVATE ${PROJECT_SOURCE_DIR}
+                                                    ${PROJECT_SOURCE_DIR}/tests)
+  add_test(NAME fuzz_replay_${name} COMMAND ${name}_replay ${inputs})
+  set_tests_properties(fuzz_replay_${name} PROPERTIES LABELS fuzz)
+  if(LUXBOUND_FUZZ)
+    add_executable(${name} ${src} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} luxbound_flags)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  endif()
+endfunction()
+
+luxbound_fuzz_target(scene_json_fuzzer scene_json_fuzzer.cpp LIBS luxbound_client_core)
+luxbound_fuzz_target(obj_import_fuzzer obj_import_fuzzer.cpp LIBS luxbound_obj_import)
+luxbound_fuzz_target(ff_request_fuzzer ff_request_fuzzer.cpp
+                     SOURCES ${PROJECT_SOURCE_DIR}/server/tools/ff_request.cpp
+                             ${PROJECT_SOURCE_DIR}/server/tools/ff_evaluate.cpp
+                             ${PROJECT_SOURCE_DIR}/server/tools/line_reader.cpp
+                     LIBS luxbound_engine nlohmann_json::nlohmann_json absl::status
+                          absl::statusor absl::strings)
+luxbound_fuzz_target(service_request_fuzzer service_request_fuzzer.cpp LIBS luxbound_service)
