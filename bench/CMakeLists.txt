@@ -24,3 +24,14 @@ target_compile_definitions(luxbound-bench-speed-vs-error PRIVATE
 add_executable(luxbound-bench-scaling scaling.cpp furnished_office.cpp)
 target_link_libraries(luxbound-bench-scaling
   PRIVATE luxbound_client_core luxbound_engine luxbound_flags)
+
+# Load and WatchJob stream capacity of the real luxbound-server (bench/README.md, `make load`).
+find_package(CLI11 CONFIG REQUIRED)
+add_executable(luxbound-load load/load_generator.cpp load/proc_status.cpp
+                             load/server_sampler.cpp load/stream_hold.cpp)
+target_link_libraries(luxbound-load PRIVATE luxbound_service CLI11::CLI11 luxbound_flags)
+target_include_directories(luxbound-load PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                 ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(luxbound-load
+                           PRIVATE LUXBOUND_SERVER_PATH="$<TARGET_FILE:luxbound-server>")
+add_dependencies(luxbound-load luxbound-server)
