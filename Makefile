@@ -71,6 +71,9 @@ FUZZ_SECONDS ?= 60
 FUZZ_TARGETS := scene_json_fuzzer obj_import_fuzzer ff_request_fuzzer service_request_fuzzer
 # The bound-validity sweep under the sanitizers (the gcc tree runs LUXBOUND_SWEEP_PAIRS).
 SANITIZE_SWEEP_PAIRS ?= 10000
+# Left out under the sanitizers: its reference cubature (test code) takes 0.6 s in the gcc
+# tree and about 9 minutes here; the engine's form factor is in the other tests of its file.
+SANITIZE_EXCLUDE := _NOT_BUILT|PointFormFactor.MatchesCubatureAtRandomConfigurations
 
 fuzz-configure: deps
 	cmake -S . -B $(FUZZ_DIR) -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 \
@@ -85,7 +88,7 @@ fuzz: fuzz-configure
 sanitize: fuzz-configure
 	cmake --build $(FUZZ_DIR) -j $(JOBS) --target sanitize-tests
 	cd $(FUZZ_DIR) && LUXBOUND_SWEEP_PAIRS=$(SANITIZE_SWEEP_PAIRS) \
-	  ctest --output-on-failure -j $(JOBS) -E _NOT_BUILT
+	  ctest --output-on-failure -j $(JOBS) -E '$(SANITIZE_EXCLUDE)'
 
 clean:
 	rm -rf $(BUILD_DIR) $(BENCH_DIR) $(FUZZ_DIR)
