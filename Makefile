@@ -68,12 +68,23 @@ load: build
 # -O1 keeps assertions on; line tables are enough for the sanitizers' stack traces.
 FUZZ_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 60
+# WITH_SERVICE=0 leaves the gRPC service out of this tree (its test and fuzz target, and the
+# service and render libraries they need): what CI does, to keep within its time.
+WITH_SERVICE ?= 1
+ifeq ($(WITH_SERVICE),1)
 FUZZ_TARGETS := scene_json_fuzzer obj_import_fuzzer ff_request_fuzzer service_request_fuzzer
+SANITIZE_TARGET := sanitize-tests
+SANITIZE_LEFT_OUT :=
+else
+FUZZ_TARGETS := scene_json_fuzzer obj_import_fuzzer ff_request_fuzzer
+SANITIZE_TARGET := sanitize-tests-core
+SANITIZE_LEFT_OUT := |fuzz_replay_service_request_fuzzer
+endif
 # The bound-validity sweep under the sanitizers (the gcc tree runs LUXBOUND_SWEEP_PAIRS).
 SANITIZE_SWEEP_PAIRS ?= 10000
 # Left out under the sanitizers: its reference cubature (test code) takes 0.6 s in the gcc
 # tree and about 9 minutes here; the engine's form factor is in the other tests of its file.
-SANITIZE_EXCLUDE := _NOT_BUILT|PointFormFactor.MatchesCubatureAtRandomConfigurations
+SANITIZE_EXCLUDE := _NOT_BUILT|PointFormFactor.MatchesCubatureAtRandomConfigurations$(SANITIZE_LEFT_OUT)
 
 fuzz-configure: deps
 	cmake -S . -B $(FUZZ_DIR) -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 \
@@ -86,7 +97,7 @@ fuzz: fuzz-configure
 	sh fuzz/run.sh $(FUZZ_DIR) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
 sanitize: fuzz-configure
-	cmake --build $(FUZZ_DIR) -j $(JOBS) --target sanitize-tests
+	cmake --build $(FUZZ_DIR) -j $(JOBS) --target $(SANITIZE_TARGET)
 	cd $(FUZZ_DIR) && LUXBOUND_SWEEP_PAIRS=$(SANITIZE_SWEEP_PAIRS) \
 	  ctest --output-on-failure -j $(JOBS) -E '$(SANITIZE_EXCLUDE)'
 
