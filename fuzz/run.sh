@@ -29,7 +29,8 @@ run_one() {
     > "$log" 2>&1
   code=$?
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
-  found=$(find "$crashes" -type f | wc -l)
+  # slow-unit-* files only say an input took over 10 s (on a starved machine, often no bug).
+  found=$(find "$crashes" -type f ! -name 'slow-unit-*' | wc -l)
   printf '%-24s %6s s %12s executions %3s crashes (exit %s; log %s)\n' "$target" "$seconds" \
     "${runs:-?}" "$found" "$code" "$log"
   [ "$code" -eq 0 ] && [ "$found" -eq 0 ]
