@@ -170,11 +170,12 @@ int main(int argc, char** argv) {
   app.add_option("--clients", flags.clients, "client counts, one run each")->delimiter(',');
   app.add_option("--jobs-per-client", flags.jobs_per_client, "jobs each client submits a round");
   app.add_option("--rounds", flags.rounds, "rounds per client count (memory after each)");
-  app.add_option("--streams", flags.streams, "WatchJob stream counts to try (empty: skip)")
+  app.add_option("--streams", flags.streams, "WatchJob stream counts to try (0: none)")
       ->delimiter(',');
   app.add_option("--workers", flags.workers, "the server's --workers");
   app.add_option("--max-seconds", flags.max_seconds, "stop everything after this long");
   CLI11_PARSE(app, argc, argv);
+  std::erase_if(flags.streams, [](int streams) { return streams <= 0; });
   start_watchdog(flags.max_seconds);
   client_load(flags);
   if (!flags.streams.empty()) stream_capacity(flags);
