@@ -82,9 +82,12 @@ SANITIZE_LEFT_OUT := |fuzz_replay_service_request_fuzzer
 endif
 # The bound-validity sweep under the sanitizers (the gcc tree runs LUXBOUND_SWEEP_PAIRS).
 SANITIZE_SWEEP_PAIRS ?= 10000
-# Left out under the sanitizers: its reference cubature (test code) takes 0.6 s in the gcc
-# tree and about 9 minutes here; the engine's form factor is in the other tests of its file.
-SANITIZE_EXCLUDE := _NOT_BUILT|PointFormFactor.MatchesCubatureAtRandomConfigurations$(SANITIZE_LEFT_OUT)
+# Left out under the sanitizers: the reference cubature of one test (test code) takes 0.6 s in
+# the gcc tree and about 9 minutes here; the engine's form factor is in the other tests of its
+# file. The solver's tests for the residual scheme (their /residual instances) take 10-20 times
+# their gcc time here (the Cornell one over 5 minutes); residual_scheme_test runs that scheme
+# under the sanitizers instead.
+SANITIZE_EXCLUDE := _NOT_BUILT|PointFormFactor.MatchesCubatureAtRandomConfigurations|/residual$(SANITIZE_LEFT_OUT)
 
 fuzz-configure: deps
 	cmake -S . -B $(FUZZ_DIR) -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 \
