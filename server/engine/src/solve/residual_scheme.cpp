@@ -92,7 +92,7 @@ class ResidualScheme {
   void residual_of_leaf(size_t k);
   void radiosity_errors();
   bool sweep();
-  ResidualRanges ranges() const;
+  ResidualRanges ranges();
   Range point_range(size_t p) const;
 
   const ResidualInputs& in_;
@@ -386,7 +386,7 @@ Range ResidualScheme::point_range(size_t p) const {
   return r;
 }
 
-ResidualRanges ResidualScheme::ranges() const {
+ResidualRanges ResidualScheme::ranges() {
   ResidualRanges out;
   const size_t n = el_.size();
   out.irradiance.resize(n);
@@ -408,7 +408,7 @@ ResidualRanges ResidualScheme::ranges() const {
                         b_[e].max_over(el_[e].poly) + eb_hi_[e], b_[e].b};
   }
   out.points.resize(in_.points.size());
-  for (size_t p = 0; p < in_.points.size(); ++p) out.points[p] = point_range(p);
+  parallel(in_.points.size(), [&](size_t p) { out.points[p] = point_range(p); });
   out.form_factor_evaluations = evaluations_.load();
   int64_t terms = 0;
   for (const auto& items : items_) terms += static_cast<int64_t>(items.size());
