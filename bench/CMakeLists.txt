@@ -14,7 +14,7 @@ luxbound_bench(luxbound-bench-bounds bounds_bench.cpp)
 # Speed against error of the solver: a plain program, not Google Benchmark (README.md).
 add_executable(luxbound-bench-speed-vs-error speed_vs_error.cpp)
 target_link_libraries(luxbound-bench-speed-vs-error
-  PRIVATE luxbound_client_core luxbound_engine luxbound_flags)
+  PRIVATE luxbound_api luxbound_engine luxbound_flags)
 target_compile_definitions(luxbound-bench-speed-vs-error PRIVATE
   LUXBOUND_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   LUXBOUND_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -23,7 +23,7 @@ target_compile_definitions(luxbound-bench-speed-vs-error PRIVATE
 # Scaling with the number of polygons on generated furnished offices (README.md).
 add_executable(luxbound-bench-scaling scaling.cpp furnished_office.cpp)
 target_link_libraries(luxbound-bench-scaling
-  PRIVATE luxbound_client_core luxbound_engine luxbound_flags)
+  PRIVATE luxbound_api luxbound_engine luxbound_flags)
 
 # Load and WatchJob stream capacity of the real luxbound-server (bench/README.md, `make load`).
 find_package(CLI11 CONFIG REQUIRED)

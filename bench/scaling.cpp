@@ -28,9 +28,9 @@
 
 #include "bench/furnished_office.h"
 #include "bench/stop_names.h"
-#include "client/scene_conversion.h"
-#include "client/scene_json.h"
 #include "luxbound/solve.h"
+#include "server/api/scene_conversion.h"
+#include "server/api/scene_json.h"
 
 namespace luxbound {
 namespace {
@@ -53,7 +53,7 @@ Row measure(int cells, bool hierarchy, double max_seconds, int threads) {
   row.cells = cells;
   row.hierarchy = hierarchy;
   const v1::Scene proto = bench::furnished_office(cells);
-  auto scene = client::to_engine_scene(proto);
+  auto scene = api::to_engine_scene(proto);
   if (!scene.ok()) {
     std::cerr << scene.status() << "\n";
     std::exit(1);
@@ -174,7 +174,7 @@ int run(int argc, char** argv) {
       const int k = std::atoi(next().c_str());
       const std::string file = next();
       std::ofstream out(file);
-      out << client::scene_to_json(bench::furnished_office(k)) << "\n";
+      out << api::scene_to_json(bench::furnished_office(k)) << "\n";
       return out ? 0 : 1;
     } else {
       std::cerr << "usage: luxbound-bench-scaling [--sizes K,K,...] [--max-seconds S] "
@@ -223,8 +223,7 @@ int run(int argc, char** argv) {
         "time'\nplot ";
   for (size_t k = 0; k < rows.size(); ++k) {
     const Row& r = rows[k];
-    dat << "# " << r.polygons << " polygons, " << (r.hierarchy ? "BVH" : "every occluder")
-        << "\n";
+    dat << "# " << r.polygons << " polygons, " << (r.hierarchy ? "BVH" : "every occluder") << "\n";
     for (const auto& [t, w] : r.series) dat << t << ' ' << w << '\n';
     dat << "\n\n";
     gp << (k ? ", \\\n     " : "") << "'scaling.dat' index " << k << " with linespoints "

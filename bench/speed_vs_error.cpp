@@ -32,12 +32,12 @@
 #include <vector>
 
 #include "bench/stop_names.h"
-#include "client/demo_scene.h"
-#include "client/scene_conversion.h"
-#include "client/scene_json.h"
 #include "luxbound/form_factor.h"
 #include "luxbound/polygon.h"
 #include "luxbound/solve.h"
+#include "server/api/demo_scene.h"
+#include "server/api/scene_conversion.h"
+#include "server/api/scene_json.h"
 
 #ifndef LUXBOUND_SHARED_DIR
 #define LUXBOUND_SHARED_DIR "../shared"
@@ -137,12 +137,12 @@ std::optional<double> unoccluded_direct_long_double(const Scene& scene, const Ve
 
 bool add_cornell(const fs::path& shared, std::vector<Variant>& out) {
   const fs::path dir = shared / "scenes" / "cornell";
-  auto proto = client::scene_from_file(dir / "scene.json");
+  auto proto = api::scene_from_file(dir / "scene.json");
   if (!proto.ok()) {
     std::cerr << "cornell: skipped: " << proto.status() << "\n";
     return false;
   }
-  auto scene = client::to_engine_scene(*proto);
+  auto scene = api::to_engine_scene(*proto);
   if (!scene.ok()) {
     std::cerr << "cornell: skipped: " << scene.status() << "\n";
     return false;
@@ -317,7 +317,7 @@ std::vector<GridPoint> grid_points(const CalculationGrid& g) {
 }
 
 bool add_demo(std::vector<Variant>& out) {
-  auto scene = client::to_engine_scene(client::demo_office_scene());
+  auto scene = api::to_engine_scene(api::demo_office_scene());
   if (!scene.ok()) {
     std::cerr << "demo office: skipped: " << scene.status() << "\n";
     return false;

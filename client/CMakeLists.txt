@@ -1,30 +1,9 @@
-# The client's core: scene files (proto3 JSON), their validation with field paths, and the
-# conversion of scenes and targets to the engine's model and of results back, and the
-# built-in demo scene. The luxbound CLI builds on it.
-add_library(luxbound_client_core STATIC
-  field_violation.cpp
-  scene_json.cpp
-  json_shape.cpp
-  scene_validation.cpp
-  scene_conversion.cpp
-  result_conversion.cpp
-  result_from_proto.cpp
-  demo_scene.cpp
-  text_file.cpp
-  text_escape.cpp
-)
-# Headers are included as "client/<name>.h".
-target_include_directories(luxbound_client_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(luxbound_client_core
-  PUBLIC luxbound_engine luxbound_proto absl::status absl::statusor absl::strings
-  PRIVATE nlohmann_json::nlohmann_json luxbound_flags)
-
 # OBJ+MTL import (`luxbound import`), kept apart so that only the CLI links tinyobjloader.
 # The _double build of the reader: coordinates are read as doubles, as the scene holds them.
 find_package(tinyobjloader CONFIG REQUIRED)
 add_library(luxbound_obj_import STATIC obj_import.cpp obj_text_check.cpp)
 target_link_libraries(luxbound_obj_import
-  PUBLIC luxbound_client_core luxbound_engine luxbound_proto absl::status absl::statusor
+  PUBLIC luxbound_api luxbound_engine luxbound_proto absl::status absl::statusor
   PRIVATE tinyobjloader::tinyobjloader_double absl::strings luxbound_flags)
 
 # The luxbound command line: `luxbound solve` runs the engine in-process.
@@ -38,9 +17,10 @@ add_library(luxbound_cli STATIC
   scene_source.cpp
   solve_command.cpp
   import_command.cpp
+  text_file.cpp
 )
 target_link_libraries(luxbound_cli
-  PUBLIC luxbound_client_core luxbound_obj_import luxbound_engine luxbound_proto absl::status
+  PUBLIC luxbound_api luxbound_obj_import luxbound_engine luxbound_proto absl::status
          absl::strings absl::str_format
   PRIVATE CLI11::CLI11 luxbound_flags)
 

@@ -5,10 +5,10 @@
 #include "CLI/CLI.hpp"
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
-#include "client/scene_json.h"
 #include "client/solve_command.h"
-#include "client/text_escape.h"
 #include "client/text_file.h"
+#include "server/api/scene_json.h"
+#include "server/api/text_escape.h"
 
 namespace luxbound::client {
 namespace {
@@ -74,9 +74,9 @@ int run_import_command(const ImportCommandOptions& options, std::ostream& out, s
   }
   // Warnings quote group and material names as the file has them, control characters too.
   for (const std::string& warning : imported->warnings) {
-    err << "luxbound: warning: " << escape_control_characters(warning) << "\n";
+    err << "luxbound: warning: " << api::escape_control_characters(warning) << "\n";
   }
-  const std::string json = scene_to_json(imported->scene);
+  const std::string json = api::scene_to_json(imported->scene);
   if (json.empty()) {
     err << "luxbound: cannot print the scene as JSON\n";
     return kExitError;

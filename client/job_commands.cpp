@@ -5,8 +5,8 @@
 #include "absl/time/time.h"
 #include "client/exit_codes.h"
 #include "client/job_format.h"
-#include "client/text_escape.h"
 #include "luxbound/v1/service.grpc.pb.h"
+#include "server/api/text_escape.h"
 
 namespace luxbound::client {
 namespace {
@@ -92,7 +92,7 @@ int run_cancel_command(const JobCommandOptions& options, std::ostream& out, std:
   }
   out << (is_terminal(job.state())
               ? outcome_line(job)
-              : escape_control_characters(job.name()) + " " + progress_line(job))
+              : api::escape_control_characters(job.name()) + " " + progress_line(job))
       << "\n";
   return kExitOk;
 }
@@ -136,9 +136,9 @@ int run_list_command(const ListCommandOptions& options, std::ostream& out, std::
       if (job.cancel_requested() && !is_terminal(job.state())) state += "*";
       // Scene names are the submitters' free text: no newline or escape sequence reaches
       // the terminal as such.
-      out << absl::StrFormat("%-22s %-10s %-20s %-20s %s\n", escape_control_characters(job.name()),
-                             state, created(job), progress_cell(job),
-                             escape_control_characters(job.scene_name()));
+      out << absl::StrFormat("%-22s %-10s %-20s %-20s %s\n",
+                             api::escape_control_characters(job.name()), state, created(job),
+                             progress_cell(job), api::escape_control_characters(job.scene_name()));
     }
     if (page.next_page_token().empty()) break;
     if (!options.all) {

@@ -7,7 +7,7 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
-#include "client/text_escape.h"
+#include "server/api/text_escape.h"
 
 namespace luxbound::client {
 namespace {
@@ -116,7 +116,7 @@ std::string progress_bar(const Job& job, int width) {
 
 std::string outcome_line(const Job& job) {
   std::string line =
-      absl::StrCat(escape_control_characters(job.name()), " ", state_name(job.state()));
+      absl::StrCat(api::escape_control_characters(job.name()), " ", state_name(job.state()));
   const bool ran = job.has_start_time() && job.has_end_time();
   const double seconds = ran ? seconds_between(job.start_time(), job.end_time()) : 0;
   switch (job.state()) {
@@ -133,7 +133,7 @@ std::string outcome_line(const Job& job) {
     case Job::FAILED:
       absl::StrAppend(&line, ": ",
                       absl::StatusCodeToString(static_cast<absl::StatusCode>(job.error().code())),
-                      ": ", escape_control_characters(job.error().message()));
+                      ": ", api::escape_control_characters(job.error().message()));
       break;
     default:
       break;

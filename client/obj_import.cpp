@@ -21,12 +21,12 @@
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
-#include "client/field_violation.h"
 #include "client/obj_text_check.h"
-#include "client/scene_limits.h"
-#include "client/scene_validation.h"
-#include "client/text_escape.h"
 #include "luxbound/polygon.h"
+#include "server/api/field_violation.h"
+#include "server/api/scene_limits.h"
+#include "server/api/scene_validation.h"
+#include "server/api/text_escape.h"
 #include "tiny_obj_loader.h"
 
 namespace luxbound::client {
@@ -171,14 +171,14 @@ absl::StatusOr<std::string> read_text_file(const std::filesystem::path& path) {
 
 // `raw` made fit for an id: trimmed, invalid UTF-8 and control characters as '_', at most
 // `max_chars` code points.
-std::string clean_name(std::string_view raw, int64_t max_chars = kMaxIdLength) {
+std::string clean_name(std::string_view raw, int64_t max_chars = api::kMaxIdLength) {
   const absl::string_view trimmed =
       absl::StripAsciiWhitespace(absl::string_view(raw.data(), raw.size()));
   const std::string_view s(trimmed.data(), trimmed.size());
   std::string out;
   int64_t chars = 0;
   for (size_t i = 0; i < s.size() && chars < max_chars; ++chars) {
-    const size_t length = utf8_sequence_length(s, i);
+    const size_t length = api::utf8_sequence_length(s, i);
     const bool control = length == 1 && (static_cast<unsigned char>(s[i]) < 0x20 || s[i] == 0x7F);
     if (length == 0 || control) {
       out += '_';
@@ -196,7 +196,7 @@ std::string unique_id(const std::string& base, std::set<std::string>& used) {
   std::string id = base;
   for (int k = 2; !used.insert(id).second; ++k) {
     const std::string suffix = absl::StrCat("_", k);
-    id = clean_name(base, kMaxIdLength - static_cast<int64_t>(suffix.size())) + suffix;
+    id = clean_name(base, api::kMaxIdLength - static_cast<int64_t>(suffix.size())) + suffix;
   }
   return id;
 }
@@ -297,10 +297,10 @@ class Importer {
                                         " faces are degenerate"));
     }
     if (absl::Status s = build_scene(); !s.ok()) return s;
-    const std::vector<FieldViolation> violations = validate_scene(result_.scene);
+    const std::vector<api::FieldViolation> violations = api::validate_scene(result_.scene);
     if (!violations.empty()) {
       return invalid(absl::StrCat("the imported scene is invalid: ",
-                                  invalid_argument_error(violations).message()));
+                                  api::invalid_argument_error(violations).message()));
     }
     return std::move(result_);
   }

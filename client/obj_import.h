@@ -39,7 +39,7 @@ struct ObjImportStats {
 };
 
 struct ObjImport {
-  luxbound::v1::Scene scene;  // valid: validate_scene finds nothing in it
+  luxbound::v1::Scene scene;  // valid: api::validate_scene finds nothing in it
   // For people, one line each in the order found, e.g. skipped degenerate faces, clamped
   // reflectances, a missing MTL file.
   std::vector<std::string> warnings;

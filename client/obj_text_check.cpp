@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
-#include "client/text_escape.h"
+#include "server/api/text_escape.h"
 
 namespace luxbound::client {
 namespace {
@@ -62,7 +62,7 @@ std::vector<std::string_view> tokens_of(std::string_view line) {
 
 std::string quoted(std::string_view text) {
   const bool cut = text.size() > kMaxQuotedLine;
-  return absl::StrCat("\"", escape_control_characters(text.substr(0, kMaxQuotedLine)),
+  return absl::StrCat("\"", api::escape_control_characters(text.substr(0, kMaxQuotedLine)),
                       cut ? "...\"" : "\"");
 }
 

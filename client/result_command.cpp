@@ -7,11 +7,11 @@
 #include "CLI/CLI.hpp"
 #include "client/exit_codes.h"
 #include "client/result_csv.h"
-#include "client/result_from_proto.h"
-#include "client/scene_conversion.h"
-#include "client/scene_json.h"
 #include "client/solve_summary.h"
 #include "luxbound/v1/service.grpc.pb.h"
+#include "server/api/result_from_proto.h"
+#include "server/api/scene_conversion.h"
+#include "server/api/scene_json.h"
 
 namespace luxbound::client {
 namespace {
@@ -72,13 +72,13 @@ grpc::Status get_result(Stub& stub, const std::string& name, v1::SolveResult* re
 void print_table(const v1::Job& job, const v1::SolveResult& result, std::ostream& out) {
   SummaryContext context;
   context.scene_name = job.scene_name();
-  context.criterion = to_engine_criterion(job.targets().criterion());
+  context.criterion = api::to_engine_criterion(job.targets().criterion());
   if (job.targets().has_max_width_lux()) context.max_width_lux = job.targets().max_width_lux();
   if (job.targets().has_max_relative_width()) {
     context.max_relative_width = job.targets().max_relative_width();
   }
   context.from_server = true;
-  const SolveResult engine_result = from_proto_result(result);
+  const SolveResult engine_result = api::from_proto_result(result);
   out << "job " << job.name() << "\n";
   print_solve_summary(context, engine_result, out);
   print_office_verdict(context.criterion, engine_result, out);
@@ -123,7 +123,7 @@ int run_result_command(const ResultCommandOptions& options, std::ostream& out, s
     return connection.report(s, action, err);
   }
   if (options.format == ResultFormat::kJson) {
-    const std::string json = result_to_json(result);
+    const std::string json = api::result_to_json(result);
     if (json.empty()) {
       err << "luxbound: cannot print the result as JSON\n";
       return kExitError;

@@ -2,9 +2,9 @@
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
-#include "client/demo_scene.h"
 #include "client/exit_codes.h"
-#include "client/scene_json.h"
+#include "server/api/demo_scene.h"
+#include "server/api/scene_json.h"
 
 namespace luxbound::client {
 
@@ -14,14 +14,14 @@ std::string describe(const SceneSource& source) {
 
 int read_scene(const SceneSource& source, v1::Scene* scene, std::ostream& err) {
   if (source.demo) {
-    *scene = demo_office_scene();
+    *scene = api::demo_office_scene();
     return kExitOk;
   }
   if (source.path.empty()) {
     err << "luxbound: give a SCENE file or --demo (see --help)\n";
     return kExitInvalidInput;
   }
-  absl::StatusOr<v1::Scene> read = scene_from_file(source.path);
+  absl::StatusOr<v1::Scene> read = api::scene_from_file(source.path);
   if (read.ok()) {
     *scene = *std::move(read);
     return kExitOk;

@@ -10,7 +10,7 @@ namespace luxbound::client {
 
 struct SceneSource {
   std::string path;   // a scene file (proto3 JSON of luxbound.v1.Scene)
-  bool demo = false;  // demo_office_scene() instead of a file
+  bool demo = false;  // api::demo_office_scene() instead of a file
 };
 
 // How messages name the source: the path, or "the built-in demo scene".

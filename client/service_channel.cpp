@@ -193,10 +193,10 @@ int ServiceConnection::report(const grpc::Status& status, const std::string& act
           << " did not answer within " << kUnaryDeadlineSeconds << " s\n";
       return kExitError;
     case grpc::StatusCode::INVALID_ARGUMENT: {
-      const std::vector<FieldViolation> violations = field_violations(status);
+      const std::vector<api::FieldViolation> violations = field_violations(status);
       err << "luxbound: cannot " << action << ": invalid request"
           << (violations.empty() ? ": " + message : "") << "\n";
-      for (const FieldViolation& v : violations) err << "  " << to_string(v) << "\n";
+      for (const api::FieldViolation& v : violations) err << "  " << to_string(v) << "\n";
       return kExitInvalidInput;
     }
     case grpc::StatusCode::NOT_FOUND:
@@ -221,8 +221,8 @@ int ServiceConnection::report(const grpc::Status& status, const std::string& act
   }
 }
 
-std::vector<FieldViolation> field_violations(const grpc::Status& status) {
-  std::vector<FieldViolation> violations;
+std::vector<api::FieldViolation> field_violations(const grpc::Status& status) {
+  std::vector<api::FieldViolation> violations;
   google::rpc::Status details;
   if (status.error_details().empty() || !details.ParseFromString(status.error_details())) {
     return violations;

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "absl/status/status.h"
-#include "client/field_violation.h"
+#include "server/api/field_violation.h"
 
 namespace CLI {
 class App;
@@ -73,6 +73,6 @@ class ServiceConnection {
 
 // The google.rpc.BadRequest field violations of an error, from the google.rpc.Status in its
 // grpc-status-details-bin trailer (AIP-193); empty if it has none.
-std::vector<FieldViolation> field_violations(const grpc::Status& status);
+std::vector<api::FieldViolation> field_violations(const grpc::Status& status);
 
 }  // namespace luxbound::client

@@ -7,13 +7,13 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
-#include "client/field_violation.h"
-#include "client/result_conversion.h"
-#include "client/scene_conversion.h"
-#include "client/scene_json.h"
 #include "client/solve_summary.h"
 #include "client/text_file.h"
 #include "luxbound/solve.h"
+#include "server/api/field_violation.h"
+#include "server/api/result_conversion.h"
+#include "server/api/scene_conversion.h"
+#include "server/api/scene_json.h"
 
 namespace luxbound::client {
 namespace {
@@ -21,10 +21,10 @@ namespace {
 // Problems printed at most: a screenful, then a count of the rest.
 constexpr size_t kMaxPrintedViolations = 50;
 
-void print_violations(std::string_view header, const std::vector<FieldViolation>& violations,
+void print_violations(std::string_view header, const std::vector<api::FieldViolation>& violations,
                       std::ostream& err) {
   err << "luxbound: " << header << "\n";
-  for (const FieldViolation& v : capped_violations(violations, kMaxPrintedViolations)) {
+  for (const api::FieldViolation& v : api::capped_violations(violations, kMaxPrintedViolations)) {
     err << "  " << to_string(v) << "\n";
   }
 }
@@ -72,7 +72,7 @@ int run_solve_command(const SolveCommandOptions& options, std::ostream& out, std
   if (const int code = read_scene(options.scene, &scene, err); code != kExitOk) return code;
 
   if (!options.dump_scene_path.empty()) {
-    const std::string json = scene_to_json(scene);
+    const std::string json = api::scene_to_json(scene);
     if (json.empty()) {
       err << "luxbound: cannot print the scene as JSON\n";
       return kExitError;
@@ -85,8 +85,8 @@ int run_solve_command(const SolveCommandOptions& options, std::ostream& out, std
     return kExitOk;
   }
 
-  std::vector<FieldViolation> violations;
-  absl::StatusOr<Scene> engine_scene = to_engine_scene(scene, &violations);
+  std::vector<api::FieldViolation> violations;
+  absl::StatusOr<Scene> engine_scene = api::to_engine_scene(scene, &violations);
   if (!engine_scene.ok()) {
     if (violations.empty()) {
       err << "luxbound: " << engine_scene.status().message() << "\n";
@@ -96,13 +96,13 @@ int run_solve_command(const SolveCommandOptions& options, std::ostream& out, std
     return kExitInvalidInput;
   }
   absl::StatusOr<Targets> targets =
-      to_engine_targets(make_targets(options.targets), scene, &violations);
+      api::to_engine_targets(make_targets(options.targets), scene, &violations);
   if (!targets.ok()) {
     if (violations.empty()) {
       err << "luxbound: " << targets.status().message() << "\n";
       return kExitError;
     }
-    for (FieldViolation& v : violations) v.field = flag_of(v.field);
+    for (api::FieldViolation& v : violations) v.field = flag_of(v.field);
     print_violations("invalid options:", violations, err);
     return kExitInvalidInput;
   }
@@ -129,7 +129,7 @@ int run_solve_command(const SolveCommandOptions& options, std::ostream& out, std
 
   int exit_code = kExitOk;
   if (!options.out_path.empty()) {
-    const std::string json = result_to_json(to_proto_result(*result));
+    const std::string json = api::result_to_json(api::to_proto_result(*result));
     absl::Status s = json.empty() ? absl::InternalError("cannot print the result as JSON")
                                   : write_text_file(options.out_path, json);
     if (!s.ok()) {

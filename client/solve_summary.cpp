@@ -12,10 +12,10 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "client/criterion_names.h"
-#include "client/demo_scene.h"
 #include "client/office_verdict.h"
 #include "client/range_format.h"
-#include "client/text_escape.h"
+#include "server/api/demo_scene.h"
+#include "server/api/text_escape.h"
 
 namespace luxbound::client {
 namespace {
@@ -43,7 +43,7 @@ class TextTable {
   explicit TextTable(std::vector<std::string> header) { rows_.push_back(std::move(header)); }
   // Cells hold ids from the scene: their control characters are escaped.
   void add(std::vector<std::string> row) {
-    for (std::string& cell : row) cell = escape_control_characters(cell);
+    for (std::string& cell : row) cell = api::escape_control_characters(cell);
     rows_.push_back(std::move(row));
   }
 
@@ -184,7 +184,7 @@ void print_solve_summary(const SummaryContext& context, const SolveResult& resul
   } else {
     for (const GridResult& g : result.grids) grid_points += static_cast<int64_t>(g.cells.size());
   }
-  out << "scene \"" << escape_control_characters(context.scene_name)
+  out << "scene \"" << api::escape_control_characters(context.scene_name)
       << "\": " << (scene ? "" : "results for ") << plural(surfaces, "surface", "surfaces") << ", "
       << plural(grid_count, "grid", "grids") << " (" << plural(grid_points, "point", "points")
       << "), " << plural(point_count, "calculation point", "calculation points") << "\n";
@@ -231,7 +231,7 @@ void print_solve_summary(const SummaryContext& context, const SolveResult& resul
       const int64_t met = std::count_if(g.cells.begin(), g.cells.end(), [&](const Range& r) {
         return range_meets_targets(r, context.max_width_lux, context.max_relative_width);
       });
-      out << "  " << escape_control_characters(g.id) << shape << ": E_min " << lux(g.e_min_lux)
+      out << "  " << api::escape_control_characters(g.id) << shape << ": E_min " << lux(g.e_min_lux)
           << ", E_avg " << lux(g.e_avg_lux) << " (estimate "
           << absl::StrFormat("%.*f", range_decimals(0, g.e_avg_lux.upper),
                              illuminance(g.e_avg_lux).estimate)
@@ -265,7 +265,7 @@ void print_solve_summary(const SummaryContext& context, const SolveResult& resul
   const bool by_relative_width = context.max_relative_width || !context.max_width_lux;
   if (const std::optional<Worst> worst = find_worst(scene, result, by_relative_width)) {
     const Range r = illuminance(worst->range);
-    out << "worst point: " << escape_control_characters(worst->what);
+    out << "worst point: " << api::escape_control_characters(worst->what);
     if (worst->position) out << " at " << format_position(*worst->position);
     out << ": " << lux(worst->range) << " lx (width "
         << format_rounded(r.width(), range_decimals(0, r.width()), /*round_up=*/true) << " lx";
@@ -297,13 +297,13 @@ void print_solve_summary(const Scene& scene, const Targets& targets, const Solve
 
 void print_office_verdict(Criterion criterion, const SolveResult& result, std::ostream& out) {
   for (const GridResult& grid : result.grids) {
-    if (grid.id != kDemoWorkplaneId) continue;
+    if (grid.id != api::kDemoWorkplaneId) continue;
     const OfficeVerdict verdict = office_verdict(grid);
     const std::string_view certainty =
         criterion_is_guaranteed(criterion)
             ? (verdict.verdict == Verdict::kUndecided ? "" : " guaranteed")
             : " (estimated: baseline criterion, not guaranteed)";
-    out << "EN 12464-1 office (work plane \"" << escape_control_characters(grid.id)
+    out << "EN 12464-1 office (work plane \"" << api::escape_control_characters(grid.id)
         << "\": E_avg >= " << kOfficeMinAverageLux << " lx, U0 >= " << kOfficeMinUniformity
         << "): " << verdict_name(verdict.verdict) << certainty << "\n  " << verdict.reason << "\n";
   }

@@ -38,7 +38,7 @@ void print_solve_summary(const luxbound::Scene& scene, const luxbound::Targets& 
                          const luxbound::SolveResult& result, std::ostream& out);
 
 // The EN 12464-1 office verdict (client/office_verdict.h) of the result's grid
-// kDemoWorkplaneId, if it has one: PASS or FAIL "guaranteed", or UNDECIDED; "estimated" for
+// api::kDemoWorkplaneId, if it has one: PASS or FAIL "guaranteed", or UNDECIDED; "estimated" for
 // the baseline criteria.
 void print_office_verdict(luxbound::Criterion criterion, const luxbound::SolveResult& result,
                           std::ostream& out);

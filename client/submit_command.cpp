@@ -6,9 +6,9 @@
 #include "CLI/CLI.hpp"
 #include "absl/strings/match.h"
 #include "client/exit_codes.h"
-#include "client/field_violation.h"
 #include "client/watch_command.h"
 #include "luxbound/v1/service.grpc.pb.h"
+#include "server/api/field_violation.h"
 
 namespace luxbound::client {
 namespace {
@@ -28,14 +28,14 @@ std::string command_line_field(const std::string& field) {
 
 int report_rejection(const grpc::Status& status, const SubmitCommandOptions& options,
                      const ServiceConnection& connection, std::ostream& err) {
-  const std::vector<FieldViolation> violations = field_violations(status);
+  const std::vector<api::FieldViolation> violations = field_violations(status);
   if (violations.empty()) return connection.report(status, "submit the job", err);
   const bool scene_only = std::all_of(violations.begin(), violations.end(), [](const auto& v) {
     return v.field == "scene" || absl::StartsWith(v.field, "scene.");
   });
   err << "luxbound: " << (scene_only ? "invalid scene: " : "invalid request: ")
       << describe(options.scene) << " (rejected by the server at " << connection.address() << ")\n";
-  for (FieldViolation v : violations) {
+  for (api::FieldViolation v : violations) {
     v.field = command_line_field(v.field);
     err << "  " << to_string(v) << "\n";
   }

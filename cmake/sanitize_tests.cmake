@@ -1,7 +1,7 @@
 # What the sanitizer tree builds and ctest runs (`make sanitize`). A second build of every
 # target does not fit CI's time, so these are the tests with our own logic and no process
 # boundary (fuzz/README.md lists what is left out):
-# - `sanitize-tests-core`: every engine unit test, the client library's unit tests,
+# - `sanitize-tests-core`: every engine unit test, the API model's unit tests (server/api),
 #   luxbound-ff end to end and the scene, OBJ and luxbound-ff fuzz targets on their corpora;
 # - `sanitize-tests`: those, and the gRPC service in process (the in-process service test
 #   and the service fuzz target on its corpus), which add the service and render libraries:

@@ -23,7 +23,7 @@ function(luxbound_fuzz_target name src)
   endif()
 endfunction()
 
-luxbound_fuzz_target(scene_json_fuzzer scene_json_fuzzer.cpp LIBS luxbound_client_core)
+luxbound_fuzz_target(scene_json_fuzzer scene_json_fuzzer.cpp LIBS luxbound_api)
 luxbound_fuzz_target(obj_import_fuzzer obj_import_fuzzer.cpp LIBS luxbound_obj_import)
 luxbound_fuzz_target(ff_request_fuzzer ff_request_fuzzer.cpp
                      SOURCES ${PROJECT_SOURCE_DIR}/server/tools/ff_request.cpp

@@ -10,9 +10,9 @@
 
 #include "client/obj_import.h"
 #include "client/obj_text_check.h"
-#include "client/scene_validation.h"
 #include "fuzz/fuzz_check.h"
 #include "fuzz/scratch_dir.h"
+#include "server/api/scene_validation.h"
 
 namespace {
 
@@ -28,6 +28,7 @@ void write_file(const std::filesystem::path& path, std::string_view text) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   namespace client = luxbound::client;
+  namespace api = luxbound::api;
   const std::string_view input(reinterpret_cast<const char*>(data), size);
   const size_t separator = input.find(kMtlSeparator);
   const std::string_view obj = input.substr(0, separator);
@@ -55,7 +56,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     FUZZ_CHECK(!imported.status().message().empty(), "every error says what is wrong");
     return 0;
   }
-  FUZZ_CHECK(client::validate_scene(imported->scene).empty(), "an imported scene is valid");
+  FUZZ_CHECK(api::validate_scene(imported->scene).empty(), "an imported scene is valid");
   FUZZ_CHECK(imported->stats.polygons > 0, "an import has at least one polygon");
   return 0;
 }

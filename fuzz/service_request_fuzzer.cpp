@@ -15,12 +15,12 @@
 #include <memory>
 #include <string>
 
-#include "client/scene_conversion.h"
 #include "fuzz/fuzz_check.h"
 #include "fuzz/scratch_dir.h"
 #include "luxbound/render/map_request.h"
 #include "luxbound/render/render_map.h"
 #include "luxbound/solve.h"
+#include "server/api/scene_conversion.h"
 #include "server/service/job_events.h"
 #include "server/service/job_id.h"
 #include "server/service/lighting_analysis_service.h"
@@ -68,10 +68,9 @@ struct SolvedScene {
 const SolvedScene& solved_tiny_scene() {
   static const SolvedScene* const solved = [] {
     const luxbound::v1::Scene scene = service::testing::tiny_scene();
-    auto engine_scene = luxbound::client::to_engine_scene(scene);
+    auto engine_scene = luxbound::api::to_engine_scene(scene);
     FUZZ_CHECK(engine_scene.ok(), "the tiny scene is valid");
-    auto targets =
-        luxbound::client::to_engine_targets(service::testing::loose_targets(), scene);
+    auto targets = luxbound::api::to_engine_targets(service::testing::loose_targets(), scene);
     FUZZ_CHECK(targets.ok(), "the loose targets are valid");
     luxbound::SolveOptions options;
     options.keep_elements = true;
@@ -131,10 +130,10 @@ void render_map(const uint8_t* data, size_t size) {
     return;
   }
   const luxbound::render::ViewSpec& view = map->view;
-  const bool small = view.kind == luxbound::render::ViewKind::kCamera
-                         ? int64_t{view.width_px} * view.height_px <= kMaxRenderedPixels
-                         : view.width_px > 0 && int64_t{view.width_px} * view.width_px <=
-                                                    kMaxRenderedPixels;
+  const bool small =
+      view.kind == luxbound::render::ViewKind::kCamera
+          ? int64_t{view.width_px} * view.height_px <= kMaxRenderedPixels
+          : view.width_px > 0 && int64_t{view.width_px} * view.width_px <= kMaxRenderedPixels;
   if (!small) return;
   const absl::StatusOr<luxbound::render::RenderedImage> image =
       luxbound::render::render_map(solved.scene, solved.solution, *map);

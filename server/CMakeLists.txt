@@ -1,4 +1,5 @@
 add_subdirectory(engine)
+add_subdirectory(api)
 add_subdirectory(tools)
 add_subdirectory(render)
 add_subdirectory(service)

@@ -48,12 +48,13 @@ luxbound_test(concavity_counterexample_test engine/bounds/concavity_counterexamp
 
 add_subdirectory(tools)
 add_subdirectory(render)
+add_subdirectory(api)
 add_subdirectory(client)
 add_subdirectory(service)
 
-# The solver against the shared reference scenes (reads them through the client library).
+# The solver against the shared reference scenes (reads them through the API model, server/api).
 add_executable(cornell_reference_test engine/solve/cornell_reference_test.cpp)
-target_link_libraries(cornell_reference_test PRIVATE luxbound_client_core luxbound_engine
+target_link_libraries(cornell_reference_test PRIVATE luxbound_api luxbound_engine
                                                      luxbound_flags GTest::gtest_main)
 target_include_directories(cornell_reference_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(cornell_reference_test

@@ -20,9 +20,9 @@
 #include <thread>
 #include <vector>
 
-#include "client/demo_scene.h"
 #include "load/server_sampler.h"
 #include "load/stream_hold.h"
+#include "server/api/demo_scene.h"
 #include "service/client_load.h"
 #include "service/grpc_test_client.h"
 #include "service/server_process.h"
@@ -102,9 +102,8 @@ void client_load(const Flags& flags) {
     std::string rss_rounds;
     load::ServerSampler sampler(server->pid());
     for (int round = 0; round < flags.rounds; ++round) {
-      const t::LoadResult result = t::run_clients(server->address(), clients,
-                                                  flags.jobs_per_client, t::tiny_scene(),
-                                                  t::loose_targets());
+      const t::LoadResult result = t::run_clients(server->address(), clients, flags.jobs_per_client,
+                                                  t::tiny_scene(), t::loose_targets());
       submitted += result.submitted;
       succeeded += result.succeeded;
       seconds += result.seconds;
@@ -139,8 +138,8 @@ void stream_capacity(const Flags& flags) {
   auto stub = t::make_stub(server->address());
   for (const int streams : flags.streams) {
     Job job;  // the office with a target it cannot meet: RUNNING until cancelled
-    const grpc::Status submitted = t::submit(*stub, luxbound::client::demo_office_scene(),
-                                             t::slow_targets(3600), &job);
+    const grpc::Status submitted =
+        t::submit(*stub, luxbound::api::demo_office_scene(), t::slow_targets(3600), &job);
     if (!submitted.ok() ||
         t::wait_for_state(*stub, job.name(), Job::RUNNING, 60).state() != Job::RUNNING) {
       std::printf("| %d | the job to watch did not start: %s | | | | | |\n", streams,

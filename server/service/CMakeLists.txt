@@ -40,7 +40,7 @@ add_library(luxbound_service STATIC
 # Headers are included as "server/service/<name>.h".
 target_include_directories(luxbound_service PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(luxbound_service
-  PUBLIC luxbound_service_proto luxbound_client_core luxbound_engine luxbound_render gRPC::grpc++
+  PUBLIC luxbound_service_proto luxbound_api luxbound_engine luxbound_render gRPC::grpc++
          gRPC::grpc++_reflection SQLite::SQLite3 OpenSSL::Crypto spdlog::spdlog absl::status absl::statusor
          absl::strings absl::str_format absl::time
   PRIVATE luxbound_flags)

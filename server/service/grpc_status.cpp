@@ -24,10 +24,10 @@ grpc::Status to_grpc_status(const absl::Status& status) {
 }
 
 grpc::Status bad_request(std::string_view message,
-                         std::span<const client::FieldViolation> violations) {
+                         std::span<const api::FieldViolation> violations) {
   google::rpc::BadRequest bad;
-  for (const client::FieldViolation& v :
-       client::capped_violations(violations, kMaxListedViolations, kMaxViolationBytes)) {
+  for (const api::FieldViolation& v :
+       api::capped_violations(violations, kMaxListedViolations, kMaxViolationBytes)) {
     google::rpc::BadRequest::FieldViolation* out = bad.add_field_violations();
     out->set_field(v.field);
     out->set_description(v.description);
@@ -41,8 +41,8 @@ grpc::Status bad_request(std::string_view message,
 }
 
 grpc::Status invalid_field(std::string_view field, std::string_view description) {
-  const client::FieldViolation violation{std::string(field), std::string(description)};
-  return bad_request(client::to_string(violation), std::span(&violation, 1));
+  const api::FieldViolation violation{std::string(field), std::string(description)};
+  return bad_request(api::to_string(violation), std::span(&violation, 1));
 }
 
 }  // namespace luxbound::service

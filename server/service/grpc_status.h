@@ -10,7 +10,7 @@
 #include <string_view>
 
 #include "absl/status/status.h"
-#include "client/field_violation.h"
+#include "server/api/field_violation.h"
 
 namespace luxbound::service {
 
@@ -26,9 +26,8 @@ inline constexpr size_t kMaxListedViolations = 100;
 inline constexpr size_t kMaxViolationBytes = 2048;
 
 // INVALID_ARGUMENT with `message` and a BadRequest listing `violations` in order, capped by
-// client::capped_violations at the limits above (the last entry then counts the rest).
-grpc::Status bad_request(std::string_view message,
-                         std::span<const client::FieldViolation> violations);
+// api::capped_violations at the limits above (the last entry then counts the rest).
+grpc::Status bad_request(std::string_view message, std::span<const api::FieldViolation> violations);
 
 // INVALID_ARGUMENT for one field: the message is "field: description".
 grpc::Status invalid_field(std::string_view field, std::string_view description);

@@ -9,10 +9,10 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
-#include "client/field_violation.h"
-#include "client/result_conversion.h"
-#include "client/scene_conversion.h"
 #include "luxbound/solve.h"
+#include "server/api/field_violation.h"
+#include "server/api/result_conversion.h"
+#include "server/api/scene_conversion.h"
 #include "server/service/eta.h"
 #include "server/service/job_proto.h"
 #include "server/service/logging.h"
@@ -44,11 +44,11 @@ absl::StatusOr<EngineInput> engine_input(const JobInput& input) {
   if (!scene.ParseFromString(input.scene) || !targets.ParseFromString(input.targets)) {
     return absl::DataLossError("the stored scene or targets cannot be read");
   }
-  std::vector<client::FieldViolation> violations;
-  absl::StatusOr<luxbound::Scene> engine_scene = client::to_engine_scene(scene, &violations);
+  std::vector<api::FieldViolation> violations;
+  absl::StatusOr<luxbound::Scene> engine_scene = api::to_engine_scene(scene, &violations);
   if (!engine_scene.ok()) return engine_scene.status();
   absl::StatusOr<luxbound::Targets> engine_targets =
-      client::to_engine_targets(targets, scene, &violations);
+      api::to_engine_targets(targets, scene, &violations);
   if (!engine_targets.ok()) return engine_targets.status();
   return EngineInput{*std::move(engine_scene), *std::move(engine_targets)};
 }
@@ -176,7 +176,7 @@ void run_job(ClaimedJob claimed, const JobRunnerContext& context) {
     outcome.progress = record.progress;
     if (result.ok()) {
       outcome.state = Job::SUCCEEDED;
-      outcome.result = client::to_proto_result(*result).SerializeAsString();
+      outcome.result = api::to_proto_result(*result).SerializeAsString();
       outcome.solution = to_stored_solution(result->elements).SerializeAsString();
       log->info("succeeded in {:.3f} s: {} elements, {} links, targets {}", seconds,
                 result->stats.elements, result->stats.links,

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
-#include "client/field_violation.h"
-#include "client/scene_conversion.h"
+#include "server/api/field_violation.h"
+#include "server/api/scene_conversion.h"
 #include "server/service/bearer_auth.h"
 #include "server/service/grpc_status.h"
 #include "server/service/job_id.h"
@@ -24,7 +24,7 @@
 namespace luxbound::service {
 namespace {
 
-using client::FieldViolation;
+using api::FieldViolation;
 using luxbound::v1::Job;
 
 // Problems of a request_id (AIP-155: a client-chosen key such as a UUID).
@@ -62,10 +62,10 @@ grpc::Status invalid_request(std::vector<FieldViolation> violations) {
     v.field = truncate_utf8(v.field, kMaxViolationTextBytes);
     v.description = truncate_utf8(v.description, kMaxViolationTextBytes);
   }
-  std::string message = absl::StrCat("invalid request: ", client::to_string(violations.front()));
+  std::string message = absl::StrCat("invalid request: ", api::to_string(violations.front()));
   int64_t problems = 0;  // an entry that counts omitted problems stands for that many
   for (const FieldViolation& v : violations)
-    problems += std::max<int64_t>(client::omitted_count(v), 1);
+    problems += std::max<int64_t>(api::omitted_count(v), 1);
   if (problems > 1) {
     absl::StrAppend(&message, " (and ", problems - 1,
                     " more problems: see the BadRequest details)");
@@ -161,10 +161,10 @@ grpc::Status LightingAnalysisService::SubmitJob(grpc::ServerContext* context,
   } else {
     std::vector<FieldViolation> scene_violations, target_violations;
     const absl::StatusOr<luxbound::Scene> scene =
-        client::to_engine_scene(request->scene(), &scene_violations);
+        api::to_engine_scene(request->scene(), &scene_violations);
     if (!scene.ok() && scene_violations.empty()) return to_grpc_status(scene.status());
     const absl::StatusOr<luxbound::Targets> targets =
-        client::to_engine_targets(request->targets(), request->scene(), &target_violations);
+        api::to_engine_targets(request->targets(), request->scene(), &target_violations);
     if (!targets.ok() && target_violations.empty()) return to_grpc_status(targets.status());
     append_with_prefix("scene", std::move(scene_violations), &violations);
     append_with_prefix("targets", std::move(target_violations), &violations);

@@ -4,7 +4,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
-#include "client/text_escape.h"
+#include "server/api/text_escape.h"
 #include "server/service/job_id.h"
 #include "spdlog/pattern_formatter.h"
 #include "spdlog/sinks/stdout_sinks.h"
@@ -63,9 +63,8 @@ class TextMessageFlag final : public spdlog::custom_flag_formatter {
  public:
   void format(const spdlog::details::log_msg& msg, const std::tm&,
               spdlog::memory_buf_t& dest) override {
-    append(
-        client::escape_control_characters(std::string_view(msg.payload.data(), msg.payload.size())),
-        dest);
+    append(api::escape_control_characters(std::string_view(msg.payload.data(), msg.payload.size())),
+           dest);
   }
   std::unique_ptr<custom_flag_formatter> clone() const override {
     return std::make_unique<TextMessageFlag>();

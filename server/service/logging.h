@@ -19,7 +19,7 @@ enum class LogFormat { kText, kJson };
 // and JSON lines like
 //   {"time":"2025-01-31T12:00:00.123456Z","level":"info","job":"jobs/0123...","msg":"..."}
 // (times in UTC; "job" only on job lines). Messages carry user text (scene names): text lines
-// escape its control characters (client::escape_control_characters), JSON lines its JSON
+// escape its control characters (api::escape_control_characters), JSON lines its JSON
 // specials, so that one message is always one line.
 absl::Status configure_logging(std::string_view level, LogFormat format);
 

@@ -4,10 +4,10 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
-#include "client/result_from_proto.h"
-#include "client/scene_conversion.h"
 #include "luxbound/render/render_map.h"
 #include "luxbound/v1/solution.pb.h"
+#include "server/api/result_from_proto.h"
+#include "server/api/scene_conversion.h"
 #include "server/service/grpc_status.h"
 #include "server/service/job_id.h"
 #include "server/service/logging.h"
@@ -60,9 +60,9 @@ absl::StatusOr<StoredJob> load_job(JobStore* store, const std::string& id) {
   if (!scene.ParseFromString(input->scene)) return damaged(id, "scene");
   if (!result.ParseFromString(*result_bytes)) return damaged(id, "result");
   if (!solution.ParseFromString(*solution_bytes)) return damaged(id, "solution");
-  absl::StatusOr<luxbound::Scene> engine_scene = client::to_engine_scene(scene);
+  absl::StatusOr<luxbound::Scene> engine_scene = api::to_engine_scene(scene);
   if (!engine_scene.ok()) return damaged(id, "scene");
-  StoredJob job{*std::move(engine_scene), client::from_proto_result(result)};
+  StoredJob job{*std::move(engine_scene), api::from_proto_result(result)};
   job.solution.elements = from_stored_solution(solution);
   return job;
 }

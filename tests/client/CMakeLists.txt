@@ -1,8 +1,8 @@
-# Tests of client/ (scene files, validation, conversion): one binary per source.
+# Tests of client/ (the luxbound command line): one binary per source.
 # Extra arguments are more libraries to link (luxbound_cli for the command's parts).
 function(luxbound_client_test name src)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE ${ARGN} luxbound_client_core luxbound_proto
+  target_link_libraries(${name} PRIVATE ${ARGN} luxbound_api luxbound_proto
                                         luxbound_engine luxbound_flags GTest::gmock
                                         GTest::gtest_main)
   # The shared reference scenes (../shared beside the clone, in CI too) and this tree's.
@@ -11,20 +11,12 @@ function(luxbound_client_test name src)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-luxbound_client_test(scene_json_test scene_json_test.cpp)
-luxbound_client_test(json_shape_test json_shape_test.cpp)
-luxbound_client_test(scene_validation_test scene_validation_test.cpp)
-luxbound_client_test(scene_conversion_test scene_conversion_test.cpp)
-luxbound_client_test(result_conversion_test result_conversion_test.cpp)
-luxbound_client_test(result_from_proto_test result_from_proto_test.cpp)
-luxbound_client_test(demo_scene_test demo_scene_test.cpp)
-luxbound_client_test(text_escape_test text_escape_test.cpp)
 luxbound_client_test(range_format_test range_format_test.cpp luxbound_cli)
 luxbound_client_test(office_verdict_test office_verdict_test.cpp luxbound_cli)
 
 # End-to-end: runs the built luxbound binary (the demo solve takes a few seconds).
 add_executable(luxbound_cli_test luxbound_cli_test.cpp)
-target_link_libraries(luxbound_cli_test PRIVATE luxbound_client_core luxbound_proto luxbound_flags
+target_link_libraries(luxbound_cli_test PRIVATE luxbound_api luxbound_proto luxbound_flags
                                                 GTest::gmock GTest::gtest_main)
 target_compile_definitions(luxbound_cli_test
                            PRIVATE LUXBOUND_PATH="$<TARGET_FILE:luxbound>"
@@ -36,7 +28,7 @@ gtest_discover_tests(luxbound_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1
 # (import, then solve what it wrote). Neither reads ../shared.
 luxbound_client_test(obj_import_test obj_import_test.cpp luxbound_obj_import)
 add_executable(luxbound_import_cli_test luxbound_import_cli_test.cpp)
-target_link_libraries(luxbound_import_cli_test PRIVATE luxbound_client_core luxbound_proto
+target_link_libraries(luxbound_import_cli_test PRIVATE luxbound_api luxbound_proto
                                                        luxbound_flags GTest::gmock
                                                        GTest::gtest_main)
 target_compile_definitions(luxbound_import_cli_test

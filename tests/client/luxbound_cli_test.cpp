@@ -14,9 +14,9 @@
 #include <string>
 
 #include "cli_run.h"
-#include "client/demo_scene.h"
-#include "client/scene_json.h"
 #include "luxbound/v1/scene.pb.h"
+#include "server/api/demo_scene.h"
+#include "server/api/scene_json.h"
 
 namespace luxbound::client {
 namespace {
@@ -78,10 +78,10 @@ TEST(LuxboundSolve, DumpSceneWritesTheDemoSceneWithoutSolving) {
   const RunResult run = run_luxbound({"solve", "--demo", "--dump-scene", scene_path});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_THAT(run.err, Not(HasSubstr("round 0")));
-  const absl::StatusOr<v1::Scene> scene = scene_from_file(scene_path);
+  const absl::StatusOr<v1::Scene> scene = api::scene_from_file(scene_path);
   std::remove(scene_path.c_str());
   ASSERT_TRUE(scene.ok()) << scene.status();
-  EXPECT_TRUE(google::protobuf::util::MessageDifferencer::Equals(*scene, demo_office_scene()));
+  EXPECT_TRUE(google::protobuf::util::MessageDifferencer::Equals(*scene, api::demo_office_scene()));
 }
 
 TEST(LuxboundSolve, SolvesTheCornellReferenceScene) {

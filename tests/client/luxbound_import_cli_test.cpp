@@ -14,8 +14,8 @@
 
 #include "absl/strings/str_cat.h"
 #include "cli_run.h"
-#include "client/scene_json.h"
 #include "luxbound/v1/scene.pb.h"
+#include "server/api/scene_json.h"
 
 namespace luxbound::client {
 namespace {
@@ -58,7 +58,7 @@ TEST(LuxboundImport, WritesTheSceneToStdoutWithoutOut) {
   const RunResult run =
       run_luxbound({"import", kOfficeBox, "--scale-exitance", "500", "--unit-scale", "0.5"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  const absl::StatusOr<v1::Scene> scene = scene_from_json(run.out);
+  const absl::StatusOr<v1::Scene> scene = api::scene_from_json(run.out);
   ASSERT_TRUE(scene.ok()) << scene.status();
   ASSERT_EQ(scene->surfaces_size(), 10);
   EXPECT_EQ(scene->surfaces(7).id(), "panels");

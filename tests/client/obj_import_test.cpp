@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "client/scene_validation.h"
 #include "luxbound/polygon.h"
+#include "server/api/scene_validation.h"
 
 namespace luxbound::client {
 namespace {
@@ -114,7 +114,7 @@ TEST(ImportObjFile, QuadRoomWithAnEmissiveCeilingPanel) {
   const v1::Scene& scene = imported->scene;
   EXPECT_EQ(scene.name(), "room");
   EXPECT_THAT(imported->warnings, IsEmpty());
-  EXPECT_THAT(validate_scene(scene), IsEmpty());
+  EXPECT_THAT(api::validate_scene(scene), IsEmpty());
   EXPECT_THAT(ids_of(scene), ElementsAre("floor", "ceiling", "walls", "panel"));
 
   const v1::Surface& floor = scene.surfaces(0);
@@ -337,7 +337,7 @@ TEST(ImportObjFile, SurfaceIdsFromGroupsAndMaterials) {
   EXPECT_EQ(find_surface(scene, "desk/blue")->polygons_size(), 2);
   EXPECT_DOUBLE_EQ(find_surface(scene, "wall")->reflectance(), 0.0722);
   EXPECT_DOUBLE_EQ(find_surface(scene, "caf_")->reflectance(), 0.0722);  // usemtl carries over
-  EXPECT_THAT(validate_scene(scene), IsEmpty());
+  EXPECT_THAT(api::validate_scene(scene), IsEmpty());
 }
 
 TEST(ImportObjFile, LinesAndPointsAreIgnoredWithAWarning) {
@@ -394,7 +394,7 @@ TEST(ImportObjFile, TheExampleOfficeBox) {
   EXPECT_EQ(find_surface(scene, "panels")->polygons_size(), 4);
   EXPECT_EQ(find_surface(scene, "panels")->exitance_lm_per_m2(), 10000);
   EXPECT_EQ(imported->stats.faces_triangulated, 1);
-  EXPECT_THAT(validate_scene(scene), IsEmpty());
+  EXPECT_THAT(api::validate_scene(scene), IsEmpty());
 }
 
 // Numbers that the OBJ reader would silently read as 0 (or keep as NaN or Infinity): each is

@@ -21,7 +21,7 @@
 #include <thread>
 #include <vector>
 
-#include "client/demo_scene.h"
+#include "server/api/demo_scene.h"
 #include "service/grpc_test_client.h"
 #include "service/server_process.h"
 #include "service/test_scenes.h"
@@ -71,7 +71,7 @@ struct Variant {
 // mid-solve too.
 inline std::vector<Variant> variants() {
   std::vector<Variant> v = {{tiny_scene(), loose_targets(), ""},
-                            {client::demo_office_scene(), demo_targets(600), ""}};
+                            {api::demo_office_scene(), demo_targets(600), ""}};
   for (Variant& variant : v) {
     variant.expected = local_result(variant.scene, variant.targets).SerializeAsString();
   }
@@ -335,7 +335,7 @@ inline FaultRunReport run_kill_restart_faults(const FaultRunOptions& options) {
 
   // SIGTERM with a job running: the drain stops it after the grace (plus one round).
   luxbound::v1::Job slow;
-  if (submit(*stub, client::demo_office_scene(), slow_targets(120), &slow).ok() &&
+  if (submit(*stub, api::demo_office_scene(), slow_targets(120), &slow).ok() &&
       wait_for_state(*stub, slow.name(), luxbound::v1::Job::RUNNING).state() ==
           luxbound::v1::Job::RUNNING) {
     const auto t0 = std::chrono::steady_clock::now();

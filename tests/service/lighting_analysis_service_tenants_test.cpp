@@ -260,8 +260,7 @@ TEST_F(TenantsTest, ActiveJobsQuotaIsPerTenantAndNamesTheLimit) {
   // The slow job keeps the only worker busy, so the tenant's second job would be QUEUED.
   Job slow;
   ASSERT_TRUE(
-      submit(kTokenA, &slow, "", testing::slow_targets(30), "slow", client::demo_office_scene())
-          .ok());
+      submit(kTokenA, &slow, "", testing::slow_targets(30), "slow", api::demo_office_scene()).ok());
   Job refused;
   const grpc::Status status = submit(kTokenA, &refused);
   EXPECT_EQ(status.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);

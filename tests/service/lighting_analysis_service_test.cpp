@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
-#include "client/scene_json.h"
+#include "server/api/scene_json.h"
 #include "server/service/grpc_status.h"
 #include "server/service/job_id.h"
 #include "server/service/logging.h"
@@ -103,7 +103,7 @@ class LightingAnalysisServiceTest : public ::testing::Test {
 };
 
 TEST_F(LightingAnalysisServiceTest, SubmitWatchAndResultMatchTheLocalSolve) {
-  const luxbound::v1::Scene scene = client::demo_office_scene();
+  const luxbound::v1::Scene scene = api::demo_office_scene();
   const luxbound::v1::Targets targets = testing::demo_targets(2000);
   const Job submitted = submit_ok(scene, targets);
   EXPECT_THAT(submitted.name(), ::testing::StartsWith("jobs/"));
@@ -144,7 +144,7 @@ TEST_F(LightingAnalysisServiceTest, SubmitWatchAndResultMatchTheLocalSolve) {
   const bool same = differ.Compare(local, result);
   EXPECT_TRUE(same) << differences;
   // The same document that `luxbound solve --out` writes.
-  EXPECT_EQ(client::result_to_json(result), client::result_to_json(local));
+  EXPECT_EQ(api::result_to_json(result), api::result_to_json(local));
 }
 
 TEST_F(LightingAnalysisServiceTest, AnInvalidSceneGetsOneFieldViolationPerProblem) {
@@ -306,7 +306,7 @@ TEST_F(LightingAnalysisServiceTest, ResubmittingWithTheSameRequestIdReturnsTheSa
 }
 
 TEST_F(LightingAnalysisServiceTest, GetResultOfAnUnfinishedJobIsAFailedPrecondition) {
-  const Job slow = submit_ok(client::demo_office_scene(), testing::slow_targets(30));
+  const Job slow = submit_ok(api::demo_office_scene(), testing::slow_targets(30));
   const Job queued = submit_ok(testing::tiny_scene(), testing::loose_targets());
   luxbound::v1::SolveResult result;
   EXPECT_EQ(get_result(queued.name(), &result).error_code(), grpc::StatusCode::FAILED_PRECONDITION);
@@ -350,7 +350,7 @@ TEST_F(LightingAnalysisServiceTest, ListJobsPagesAndFilters) {
     names.push_back(submit_ok(testing::tiny_scene(), testing::loose_targets()).name());
   }
   for (const std::string& name : names) wait_for_state(*stub_, name, Job::SUCCEEDED);
-  const Job cancelled = submit_ok(client::demo_office_scene(), testing::slow_targets(30));
+  const Job cancelled = submit_ok(api::demo_office_scene(), testing::slow_targets(30));
   Job job;
   ASSERT_TRUE(cancel(cancelled.name(), &job).ok());
   ASSERT_EQ(wait_for_state(*stub_, cancelled.name(), Job::CANCELLED).state(), Job::CANCELLED);
@@ -392,7 +392,7 @@ TEST_F(LightingAnalysisServiceTest, ListJobsPagesAndFilters) {
 }
 
 TEST_F(LightingAnalysisServiceTest, ShutdownEndsWatchesAndRequeuesTheRunningJob) {
-  const Job slow = submit_ok(client::demo_office_scene(), testing::slow_targets(30));
+  const Job slow = submit_ok(api::demo_office_scene(), testing::slow_targets(30));
   ASSERT_EQ(wait_for_state(*stub_, slow.name(), Job::RUNNING).state(), Job::RUNNING);
   std::future<testing::Watched> watched =
       std::async(std::launch::async, [&] { return watch(*stub_, slow.name(), 120); });
@@ -422,7 +422,7 @@ TEST_F(LightingAnalysisServiceTest, DrainingIsNotServingAndTakesNoNewJobs) {
   restart(/*grace_seconds=*/30);
   EXPECT_EQ(testing::health_status(channel_), 1);
   EXPECT_EQ(testing::health_status(channel_, "luxbound.v1.LightingAnalysis"), 1);
-  const Job slow = submit_ok(client::demo_office_scene(), testing::slow_targets(2));
+  const Job slow = submit_ok(api::demo_office_scene(), testing::slow_targets(2));
   ASSERT_EQ(wait_for_state(*stub_, slow.name(), Job::RUNNING).state(), Job::RUNNING);
   std::thread stopper([&] { server_->shutdown(); });  // waits for the running job
   int health = 1;
@@ -490,7 +490,7 @@ TEST_F(LightingAnalysisServiceTest, ReflectionIsOffUnlessAskedFor) {
 }
 
 TEST_F(LightingAnalysisServiceTest, AWatchEndsWhenItsClientCancels) {
-  const Job slow = submit_ok(client::demo_office_scene(), testing::slow_targets(30));
+  const Job slow = submit_ok(api::demo_office_scene(), testing::slow_targets(30));
   grpc::ClientContext context;
   luxbound::v1::WatchJobRequest request;
   request.set_name(slow.name());

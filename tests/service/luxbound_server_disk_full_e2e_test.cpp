@@ -11,7 +11,7 @@
 #include <string>
 #include <thread>
 
-#include "client/demo_scene.h"
+#include "server/api/demo_scene.h"
 #include "server/service/sqlite_job_store.h"
 #include "service/fifo_log.h"
 #include "service/grpc_test_client.h"
@@ -57,7 +57,7 @@ TEST(LuxboundServerDiskFull, OutcomesWaitForSpaceAndTheServerSaysSoMeanwhile) {
   auto stub = luxbound::v1::LightingAnalysis::NewStub(channel);
   Job slow;
   ASSERT_TRUE(
-      testing::submit(*stub, client::demo_office_scene(), testing::slow_targets(2), &slow).ok());
+      testing::submit(*stub, api::demo_office_scene(), testing::slow_targets(2), &slow).ok());
   ASSERT_EQ(testing::wait_for_state(*stub, slow.name(), Job::RUNNING).state(), Job::RUNNING);
 
   ASSERT_TRUE(set_file_size_limit(server->pid(), 0));

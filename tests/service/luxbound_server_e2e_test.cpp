@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "client/demo_scene.h"
+#include "server/api/demo_scene.h"
 #include "service/client_load.h"
 #include "service/grpc_test_client.h"
 #include "service/server_process.h"
@@ -80,7 +80,7 @@ TEST_F(LuxboundServerE2e, KillMinusNineMidJobThenRestartLosesNoAcknowledgedJob) 
   auto stub = testing::make_stub(server->address());
   Job slow;
   ASSERT_TRUE(
-      testing::submit(*stub, client::demo_office_scene(), testing::slow_targets(3), &slow).ok());
+      testing::submit(*stub, api::demo_office_scene(), testing::slow_targets(3), &slow).ok());
   std::vector<std::string> acknowledged = {slow.name()};
   for (int i = 0; i < 5; ++i) {  // queued behind the slow one
     Job job;
@@ -126,7 +126,7 @@ TEST_F(LuxboundServerE2e, SigtermDrainsRequeuesAndExitsZero) {
   auto stub = testing::make_stub(server->address());
   Job slow;
   ASSERT_TRUE(
-      testing::submit(*stub, client::demo_office_scene(), testing::slow_targets(60), &slow).ok());
+      testing::submit(*stub, api::demo_office_scene(), testing::slow_targets(60), &slow).ok());
   ASSERT_EQ(testing::wait_for_state(*stub, slow.name(), Job::RUNNING).state(), Job::RUNNING);
 
   // A second server on the same data directory, or on the same port, is refused.

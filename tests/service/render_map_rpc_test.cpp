@@ -6,8 +6,11 @@
 #include <chrono>
 #include <string>
 
-#include "client/demo_scene.h"
+// Protobuf's headers before OpenImageIO's: its farmhash.h undefines glibc's bswap_32 macros.
+#include "server/api/demo_scene.h"
+// clang-format off
 #include "render/decode_image.h"
+// clang-format on
 #include "server/service/logging.h"
 #include "server/service/luxbound_server.h"
 #include "service/grpc_test_client.h"
@@ -172,7 +175,7 @@ TEST_F(RenderMapRpcTest, BadRequestsNameTheField) {
 TEST_F(RenderMapRpcTest, AnUnfinishedJobIsAFailedPrecondition) {
   Job slow;
   ASSERT_TRUE(
-      testing::submit(*stub_, client::demo_office_scene(), testing::slow_targets(30), &slow).ok());
+      testing::submit(*stub_, api::demo_office_scene(), testing::slow_targets(30), &slow).ok());
   const Map map = render(grid_request(slow.name(), luxbound::v1::MAP_FORMAT_PNG));
   EXPECT_EQ(map.status.error_code(), grpc::StatusCode::FAILED_PRECONDITION);
   EXPECT_THAT(map.status.error_message(), HasSubstr("SUCCEEDED"));

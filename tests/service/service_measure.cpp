@@ -13,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-#include "client/demo_scene.h"
+#include "server/api/demo_scene.h"
 #include "service/client_load.h"
 #include "service/grpc_test_client.h"
 #include "service/server_process.h"
@@ -111,7 +111,7 @@ void measure_recovery(int runs) {
     auto server = start(dir, {"--workers", "1"});
     auto stub = t::make_stub(server->address());
     Job slow;
-    if (!t::submit(*stub, luxbound::client::demo_office_scene(), t::slow_targets(60), &slow).ok()) {
+    if (!t::submit(*stub, luxbound::api::demo_office_scene(), t::slow_targets(60), &slow).ok()) {
       std::exit(1);
     }
     t::wait_for_state(*stub, slow.name(), Job::RUNNING);

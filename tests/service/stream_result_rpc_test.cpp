@@ -132,8 +132,7 @@ TEST_F(StreamResultTest, ErrorsAreThoseOfGetResult) {
   EXPECT_EQ(stream(*stub_, "nonsense").status.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
   Job queued;
   ASSERT_TRUE(
-      testing::submit(*stub_, client::demo_office_scene(), testing::slow_targets(30), &queued)
-          .ok());
+      testing::submit(*stub_, api::demo_office_scene(), testing::slow_targets(30), &queued).ok());
   const Streamed early = stream(*stub_, queued.name());
   EXPECT_EQ(early.status.error_code(), grpc::StatusCode::FAILED_PRECONDITION);
   EXPECT_EQ(early.chunks, 0);

@@ -4,12 +4,12 @@
 #include <string>
 #include <vector>
 
-#include "client/demo_scene.h"
-#include "client/result_conversion.h"
-#include "client/scene_conversion.h"
-#include "client/scene_json.h"
 #include "luxbound/solve.h"
 #include "luxbound/v1/scene.pb.h"
+#include "server/api/demo_scene.h"
+#include "server/api/result_conversion.h"
+#include "server/api/scene_conversion.h"
+#include "server/api/scene_json.h"
 
 namespace luxbound::service::testing {
 
@@ -92,13 +92,13 @@ inline void clear_run_dependent_stats(luxbound::v1::SolveResult* result) {
 // without the run-dependent stats; an empty result if the solve fails.
 inline luxbound::v1::SolveResult local_result(const luxbound::v1::Scene& scene,
                                               const luxbound::v1::Targets& targets) {
-  absl::StatusOr<luxbound::Scene> engine_scene = client::to_engine_scene(scene);
+  absl::StatusOr<luxbound::Scene> engine_scene = api::to_engine_scene(scene);
   if (!engine_scene.ok()) return {};
-  absl::StatusOr<luxbound::Targets> engine_targets = client::to_engine_targets(targets, scene);
+  absl::StatusOr<luxbound::Targets> engine_targets = api::to_engine_targets(targets, scene);
   if (!engine_targets.ok()) return {};
   absl::StatusOr<luxbound::SolveResult> result = luxbound::solve(*engine_scene, *engine_targets);
   if (!result.ok()) return {};
-  luxbound::v1::SolveResult proto = client::to_proto_result(*result);
+  luxbound::v1::SolveResult proto = api::to_proto_result(*result);
   clear_run_dependent_stats(&proto);
   return proto;
 }

@@ -8,9 +8,9 @@
 #include <map>
 #include <sstream>
 
-#include "client/scene_conversion.h"
-#include "client/scene_json.h"
 #include "luxbound/solve.h"
+#include "server/api/scene_conversion.h"
+#include "server/api/scene_json.h"
 #include "support/scheme_names.h"
 
 namespace luxbound {
@@ -42,9 +42,9 @@ class CornellReference : public ::testing::TestWithParam<Scheme> {
  protected:
   void SetUp() override {
     const std::string dir = std::string(LUXBOUND_SHARED_DIR) + "/scenes/cornell/";
-    auto proto = client::scene_from_file(dir + "scene.json");
+    auto proto = api::scene_from_file(dir + "scene.json");
     ASSERT_TRUE(proto.ok()) << proto.status();
-    auto scene = client::to_engine_scene(*proto);
+    auto scene = api::to_engine_scene(*proto);
     ASSERT_TRUE(scene.ok()) << scene.status();
     scene_ = *scene;
     reference_ = read_reference(dir + "reference.csv");

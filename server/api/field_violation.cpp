@@ -1,11 +1,11 @@
-#include "client/field_violation.h"
+#include "server/api/field_violation.h"
 
 #include <charconv>
 #include <string_view>
 
 #include "absl/strings/str_cat.h"
 
-namespace luxbound::client {
+namespace luxbound::api {
 
 std::string to_string(const FieldViolation& violation) {
   if (violation.field.empty()) return violation.description;
@@ -63,4 +63,4 @@ absl::Status invalid_argument_error(std::span<const FieldViolation> violations) 
   return absl::InvalidArgumentError(message);
 }
 
-}  // namespace luxbound::client
+}  // namespace luxbound::api

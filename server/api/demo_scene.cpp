@@ -1,9 +1,9 @@
-#include "client/demo_scene.h"
+#include "server/api/demo_scene.h"
 
 #include <array>
 #include <string>
 
-namespace luxbound::client {
+namespace luxbound::api {
 namespace {
 
 constexpr double kLength = 6, kWidth = 4, kHeight = 3;  // x, y, z extents, m
@@ -85,4 +85,4 @@ v1::Scene demo_office_scene() {
   return scene;
 }
 
-}  // namespace luxbound::client
+}  // namespace luxbound::api

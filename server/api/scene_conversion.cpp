@@ -1,14 +1,14 @@
-#include "client/scene_conversion.h"
+#include "server/api/scene_conversion.h"
 
 #include <string>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
-#include "client/scene_validation.h"
 #include "luxbound/polygon.h"
 #include "luxbound/vec3.h"
+#include "server/api/scene_validation.h"
 
-namespace luxbound::client {
+namespace luxbound::api {
 namespace {
 
 Vec3 to_vec3(const v1::Vec3& v) { return {v.x(), v.y(), v.z()}; }
@@ -134,4 +134,4 @@ Criterion to_engine_criterion(v1::Criterion criterion) {
   }
 }
 
-}  // namespace luxbound::client
+}  // namespace luxbound::api

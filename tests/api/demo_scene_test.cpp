@@ -1,5 +1,5 @@
 // The built-in demo office: valid, the promised geometry, and the same as scenes/demo-office.json.
-#include "client/demo_scene.h"
+#include "server/api/demo_scene.h"
 
 #include <gmock/gmock.h>
 #include <google/protobuf/util/message_differencer.h>
@@ -8,12 +8,12 @@
 #include <cmath>
 #include <string>
 
-#include "client/scene_conversion.h"
-#include "client/scene_json.h"
-#include "client/scene_validation.h"
 #include "luxbound/vec3.h"
+#include "server/api/scene_conversion.h"
+#include "server/api/scene_json.h"
+#include "server/api/scene_validation.h"
 
-namespace luxbound::client {
+namespace luxbound::api {
 namespace {
 
 using ::testing::IsEmpty;
@@ -108,4 +108,4 @@ TEST(DemoOfficeScene, IsTheSceneOfScenesDemoOfficeJson) {
 }
 
 }  // namespace
-}  // namespace luxbound::client
+}  // namespace luxbound::api

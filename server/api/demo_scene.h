@@ -6,7 +6,7 @@
 
 #include "luxbound/v1/scene.pb.h"
 
-namespace luxbound::client {
+namespace luxbound::api {
 
 // The id of the demo's work-plane grid.
 inline constexpr std::string_view kDemoWorkplaneId = "workplane";
@@ -20,4 +20,4 @@ inline constexpr std::string_view kDemoWorkplaneId = "workplane";
 // facing up (an EN 12464-1 task area).
 luxbound::v1::Scene demo_office_scene();
 
-}  // namespace luxbound::client
+}  // namespace luxbound::api

@@ -1,8 +1,8 @@
-#include "client/text_escape.h"
+#include "server/api/text_escape.h"
 
 #include "absl/strings/str_format.h"
 
-namespace luxbound::client {
+namespace luxbound::api {
 
 size_t utf8_sequence_length(std::string_view s, size_t i) {
   const auto byte = [&](size_t k) { return static_cast<unsigned char>(s[k]); };
@@ -61,4 +61,4 @@ std::string escape_control_characters(std::string_view text) {
   return out;
 }
 
-}  // namespace luxbound::client
+}  // namespace luxbound::api

@@ -4,10 +4,10 @@
 #include "luxbound/solve.h"
 #include "luxbound/v1/scene.pb.h"
 
-namespace luxbound::client {
+namespace luxbound::api {
 
 // Every field of `result`, in the same order; the v1 stat that the engine does not count
 // (shadow_rays) is 0.
 luxbound::v1::SolveResult to_proto_result(const luxbound::SolveResult& result);
 
-}  // namespace luxbound::client
+}  // namespace luxbound::api

@@ -1,6 +1,6 @@
-#include "client/result_from_proto.h"
+#include "server/api/result_from_proto.h"
 
-namespace luxbound::client {
+namespace luxbound::api {
 namespace {
 
 Range range_of(const v1::Range& r) { return {r.lower(), r.upper(), r.estimate()}; }
@@ -73,4 +73,4 @@ SolveResult from_proto_result(const v1::SolveResult& result) {
   return out;
 }
 
-}  // namespace luxbound::client
+}  // namespace luxbound::api

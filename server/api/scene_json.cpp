@@ -1,14 +1,14 @@
-#include "client/scene_json.h"
+#include "server/api/scene_json.h"
 
 #include <cerrno>
 #include <cstdio>
 #include <memory>
 
 #include "absl/strings/str_cat.h"
-#include "client/json_shape.h"
 #include "google/protobuf/util/json_util.h"
+#include "server/api/json_shape.h"
 
-namespace luxbound::client {
+namespace luxbound::api {
 namespace {
 
 namespace pbutil = google::protobuf::util;
@@ -74,4 +74,4 @@ std::string scene_to_json(const v1::Scene& scene) { return message_to_json(scene
 
 std::string result_to_json(const v1::SolveResult& result) { return message_to_json(result); }
 
-}  // namespace luxbound::client
+}  // namespace luxbound::api

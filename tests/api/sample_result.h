@@ -3,7 +3,7 @@
 
 #include "luxbound/solve.h"
 
-namespace luxbound::client::testing {
+namespace luxbound::api::testing {
 
 inline SolveResult sample_result() {
   SolveResult r;
@@ -44,4 +44,4 @@ inline SolveResult sample_result() {
   return r;
 }
 
-}  // namespace luxbound::client::testing
+}  // namespace luxbound::api::testing

@@ -1,5 +1,5 @@
 // to_engine_scene and to_engine_targets: validated proto in, engine model out.
-#include "client/scene_conversion.h"
+#include "server/api/scene_conversion.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "client/scene_json.h"
-#include "client/scene_limits.h"
 #include "luxbound/solve.h"
+#include "server/api/scene_json.h"
+#include "server/api/scene_limits.h"
 
-namespace luxbound::client {
+namespace luxbound::api {
 namespace {
 
 using ::testing::DoubleNear;
@@ -235,4 +235,4 @@ TEST(ToEngineScene, ExitanceAtTheLimitGivesFiniteRangesAndAboveIsRefused) {
 }
 
 }  // namespace
-}  // namespace luxbound::client
+}  // namespace luxbound::api

@@ -10,7 +10,7 @@
 #include "absl/status/statusor.h"
 #include "luxbound/v1/scene.pb.h"
 
-namespace luxbound::client {
+namespace luxbound::api {
 
 // Parses a scene. Malformed JSON, unknown fields and wrongly typed values are
 // INVALID_ARGUMENT with the parser's message, which names the field, e.g.
@@ -32,4 +32,4 @@ std::string scene_to_json(const luxbound::v1::Scene& scene);
 // messages that a parser could have produced.
 std::string result_to_json(const luxbound::v1::SolveResult& result);
 
-}  // namespace luxbound::client
+}  // namespace luxbound::api

@@ -4,11 +4,11 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "client/field_violation.h"
 #include "luxbound/scene.h"
 #include "luxbound/v1/scene.pb.h"
+#include "server/api/field_violation.h"
 
-namespace luxbound::client {
+namespace luxbound::api {
 
 // Validates `scene` (validate_scene) and converts it: mesh faces become polygons after the
 // surface's own polygons, normals are normalised, an unspecified role is kNormal. A scene with
@@ -28,4 +28,4 @@ absl::StatusOr<luxbound::Targets> to_engine_targets(
 // The engine's criterion for an API one (CRITERION_UNSPECIFIED is kExhaustive).
 Criterion to_engine_criterion(v1::Criterion criterion);
 
-}  // namespace luxbound::client
+}  // namespace luxbound::api

@@ -1,12 +1,12 @@
 // from_proto_result: a result from the server reads back as the engine's result it came from.
-#include "client/result_from_proto.h"
+#include "server/api/result_from_proto.h"
 
 #include <gtest/gtest.h>
 
-#include "client/result_conversion.h"
 #include "sample_result.h"
+#include "server/api/result_conversion.h"
 
-namespace luxbound::client {
+namespace luxbound::api {
 namespace {
 
 void expect_same(const Range& got, const Range& want) {
@@ -68,4 +68,4 @@ TEST(FromProtoResult, AnUnsaidStopReasonStaysUnset) {
 }
 
 }  // namespace
-}  // namespace luxbound::client
+}  // namespace luxbound::api

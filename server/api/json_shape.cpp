@@ -1,10 +1,10 @@
-#include "client/json_shape.h"
+#include "server/api/json_shape.h"
 
 #include <nlohmann/json.hpp>
 
 #include "absl/strings/str_cat.h"
 
-namespace luxbound::client {
+namespace luxbound::api {
 namespace {
 
 using google::protobuf::Descriptor;
@@ -91,4 +91,4 @@ std::optional<std::string> json_shape_problem(std::string_view text, const Descr
   return message_problem(value, message, "");
 }
 
-}  // namespace luxbound::client
+}  // namespace luxbound::api

@@ -1,12 +1,12 @@
 // to_proto_result: every field of the engine's result lands in luxbound.v1.SolveResult.
-#include "client/result_conversion.h"
+#include "server/api/result_conversion.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "sample_result.h"
 
-namespace luxbound::client {
+namespace luxbound::api {
 namespace {
 
 void expect_range(const v1::Range& got, const Range& want) {
@@ -89,4 +89,4 @@ TEST(ToProtoResult, EmptyResultGivesAnEmptyMessage) {
 }
 
 }  // namespace
-}  // namespace luxbound::client
+}  // namespace luxbound::api

@@ -4,10 +4,10 @@
 
 #include <vector>
 
-#include "client/field_violation.h"
 #include "luxbound/v1/scene.pb.h"
+#include "server/api/field_violation.h"
 
-namespace luxbound::client {
+namespace luxbound::api {
 
 // Every problem of `scene`, in field order, each with its field path relative to the Scene
 // (e.g. "surfaces[2].polygons[0]: vertex 3 is reflex, the polygon is not convex"). Empty means
@@ -21,4 +21,4 @@ std::vector<FieldViolation> validate_scene(const luxbound::v1::Scene& scene);
 std::vector<FieldViolation> validate_targets(const luxbound::v1::Targets& targets,
                                              const luxbound::v1::Scene& scene);
 
-}  // namespace luxbound::client
+}  // namespace luxbound::api

@@ -1,5 +1,5 @@
 // Scene files in and results out: protobuf's JSON mapping, both name styles, strictness.
-#include "client/scene_json.h"
+#include "server/api/scene_json.h"
 
 #include <gmock/gmock.h>
 #include <google/protobuf/util/json_util.h>
@@ -10,7 +10,7 @@
 #include <fstream>
 #include <string>
 
-namespace luxbound::client {
+namespace luxbound::api {
 namespace {
 
 using google::protobuf::util::MessageDifferencer;
@@ -174,4 +174,4 @@ TEST(SceneToJson, WritesASceneFileThatReadsBackEqual) {
 }
 
 }  // namespace
-}  // namespace luxbound::client
+}  // namespace luxbound::api

@@ -1,5 +1,5 @@
 // validate_scene and validate_targets: every problem at once, each with its exact field path.
-#include "client/scene_validation.h"
+#include "server/api/scene_validation.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "client/scene_json.h"
-#include "client/scene_limits.h"
+#include "server/api/scene_json.h"
+#include "server/api/scene_limits.h"
 
-namespace luxbound::client {
+namespace luxbound::api {
 namespace {
 
 using ::testing::ElementsAre;
@@ -192,8 +192,7 @@ TEST(ValidateTargets, ReportsEveryProblem) {
       lines(validate_targets(targets, scene)),
       ElementsAre("max_width_lux: -1 is not positive, must be > 0",
                   "max_relative_width: 1.5 is outside (0, 1]",
-                  "criterion: 42 is not a valid criterion",
-                  "scheme: 7 is not a valid scheme",
+                  "criterion: 42 is not a valid criterion", "scheme: 7 is not a valid scheme",
                   "budget.max_elements: -1 is negative, must be >= 0 (0 means the default)",
                   "budget.max_seconds: NaN is not a finite number",
                   "budget.max_memory_bytes: -8 is negative, must be >= 0 (0 means the default)",
@@ -210,4 +209,4 @@ TEST(ValidateTargets, ZeroWidthIsInvalidAndOneIsTheLargestRelativeWidth) {
 }
 
 }  // namespace
-}  // namespace luxbound::client
+}  // namespace luxbound::api

@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-namespace luxbound::client {
+namespace luxbound::api {
 
 inline constexpr int64_t kMaxSurfaces = 100000;
 // Faces in all: polygons plus mesh faces, over every surface.
@@ -23,4 +23,4 @@ inline constexpr double kMaxExitance = 1e12;
 // counts the rest, so that a huge bad scene gets a bounded answer.
 inline constexpr int64_t kMaxViolations = 1000;
 
-}  // namespace luxbound::client
+}  // namespace luxbound::api

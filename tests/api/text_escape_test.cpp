@@ -1,11 +1,11 @@
 // Tests of client/text_escape: what reaches a terminal or a text log from user strings.
-#include "client/text_escape.h"
+#include "server/api/text_escape.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-namespace luxbound::client {
+namespace luxbound::api {
 namespace {
 
 TEST(EscapeControlCharacters, KeepsOrdinaryText) {
@@ -43,4 +43,4 @@ TEST(Utf8SequenceLength, ValidAndInvalidSequences) {
 }
 
 }  // namespace
-}  // namespace luxbound::client
+}  // namespace luxbound::api

@@ -11,7 +11,7 @@
 
 #include "google/protobuf/descriptor.h"
 
-namespace luxbound::client {
+namespace luxbound::api {
 
 // The first field, in document order, whose JSON value is of a kind that cannot be read as
 // that field, as "path: why", e.g.
@@ -22,4 +22,4 @@ namespace luxbound::client {
 std::optional<std::string> json_shape_problem(std::string_view json,
                                               const google::protobuf::Descriptor& message);
 
-}  // namespace luxbound::client
+}  // namespace luxbound::api

@@ -1,4 +1,4 @@
-#include "client/scene_validation.h"
+#include "server/api/scene_validation.h"
 
 #include <charconv>
 #include <cmath>
@@ -15,11 +15,11 @@
 #include "absl/strings/escaping.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/strip.h"
-#include "client/scene_limits.h"
 #include "luxbound/polygon.h"
 #include "luxbound/vec3.h"
+#include "server/api/scene_limits.h"
 
-namespace luxbound::client {
+namespace luxbound::api {
 namespace {
 
 // Sine of the angle below which a grid's two edges count as parallel.
@@ -375,4 +375,4 @@ std::vector<FieldViolation> validate_targets(const v1::Targets& targets, const v
   return std::move(out).take();
 }
 
-}  // namespace luxbound::client
+}  // namespace luxbound::api

@@ -5,9 +5,9 @@
 #include "luxbound/solve.h"
 #include "luxbound/v1/scene.pb.h"
 
-namespace luxbound::client {
+namespace luxbound::api {
 
 // The inverse of to_proto_result; no leaf elements come back (GetResult carries none).
 luxbound::SolveResult from_proto_result(const luxbound::v1::SolveResult& result);
 
-}  // namespace luxbound::client
+}  // namespace luxbound::api

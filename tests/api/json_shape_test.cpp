@@ -1,5 +1,5 @@
 // Tests of client/json_shape: values of the wrong kind, named at their own path.
-#include "client/json_shape.h"
+#include "server/api/json_shape.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 
 #include "luxbound/v1/scene.pb.h"
 
-namespace luxbound::client {
+namespace luxbound::api {
 namespace {
 
 using ::testing::Optional;
@@ -53,4 +53,4 @@ TEST(JsonShapeProblem, MalformedOrDeeplyNestedJsonIsLeftToProtobuf) {
 }
 
 }  // namespace
-}  // namespace luxbound::client
+}  // namespace luxbound::api

@@ -1,6 +1,6 @@
-#include "client/result_conversion.h"
+#include "server/api/result_conversion.h"
 
-namespace luxbound::client {
+namespace luxbound::api {
 namespace {
 
 void set_range(const Range& in, v1::Range* out) {
@@ -81,4 +81,4 @@ v1::SolveResult to_proto_result(const SolveResult& result) {
   return out;
 }
 
-}  // namespace luxbound::client
+}  // namespace luxbound::api

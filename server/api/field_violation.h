@@ -10,7 +10,7 @@
 
 #include "absl/status/status.h"
 
-namespace luxbound::client {
+namespace luxbound::api {
 
 struct FieldViolation {
   // Path of the offending field relative to the validated message, e.g.
@@ -44,4 +44,4 @@ std::vector<FieldViolation> capped_violations(std::span<const FieldViolation> vi
 // to_string does. `violations` must not be empty.
 absl::Status invalid_argument_error(std::span<const FieldViolation> violations);
 
-}  // namespace luxbound::client
+}  // namespace luxbound::api

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-namespace luxbound::client {
+namespace luxbound::api {
 
 // `text` with every control character escaped: \n, \r and \t as such, other C0 controls and
 // DEL as \xNN, C1 controls (U+0080 to U+009F, which some terminals obey as escapes) as \uNNNN,
@@ -19,4 +19,4 @@ std::string escape_control_characters(std::string_view text);
 // `i` must be < text.size().
 size_t utf8_sequence_length(std::string_view text, size_t i);
 
-}  // namespace luxbound::client
+}  // namespace luxbound::api
