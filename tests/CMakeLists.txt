@@ -27,6 +27,7 @@ luxbound_test(shaft_test engine/visibility/shaft_test.cpp)
 luxbound_test(occluder_bvh_test engine/visibility/occluder_bvh_test.cpp)
 luxbound_test(element_occlusion_test engine/visibility/element_occlusion_test.cpp)
 luxbound_test(point_occlusion_test engine/visibility/point_occlusion_test.cpp)
+luxbound_test(scene_closure_test engine/visibility/scene_closure_test.cpp)
 find_package(embree 3 REQUIRED)  # imported targets are directory-scoped
 luxbound_test(embree_polygon_scene_test engine/visibility/embree_polygon_scene_test.cpp)
 luxbound_test(ray_scene_test engine/visibility/ray_scene_test.cpp)

@@ -16,6 +16,7 @@ add_library(luxbound_engine
   src/visibility/element_occlusion.cpp
   src/visibility/embree_polygon_scene.cpp
   src/visibility/ray_scene.cpp
+  src/visibility/scene_closure.cpp
   src/hierarchy/element_tree.cpp
   src/solve/knapsack.cpp
   src/solve/leaf_gathering.cpp

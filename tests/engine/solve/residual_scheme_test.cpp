@@ -127,6 +127,66 @@ TEST(ResidualScheme, RangesOverlapTheConstantSchemesInAClosedRoom) {
   }
 }
 
+// The closed box below with every face cut into k x k tiles (6 k^2 polygons, their edges
+// matched exactly across the room's edges): the initial linking has about (6 k^2)^2 links.
+Scene tiled_uniform_box(int k, double e, double rho) {
+  const double a = 1, b = 1.5, c = 2;
+  // Each face: a corner and two edge vectors whose cross product points into the room.
+  struct Face {
+    const char* id;
+    Vec3 origin, u, v;
+  };
+  const Face faces[] = {
+      {"floor", {0, 0, 0}, {a, 0, 0}, {0, b, 0}}, {"ceiling", {0, 0, c}, {0, b, 0}, {a, 0, 0}},
+      {"x0", {0, 0, 0}, {0, b, 0}, {0, 0, c}},    {"x1", {a, 0, 0}, {0, 0, c}, {0, b, 0}},
+      {"y0", {0, 0, 0}, {0, 0, c}, {a, 0, 0}},    {"y1", {0, b, 0}, {a, 0, 0}, {0, 0, c}}};
+  Scene box;
+  for (const Face& f : faces) {
+    Surface s = surface(f.id, {f.origin, f.origin + f.u, f.origin + f.u + f.v}, rho, e);
+    s.polygons.clear();
+    auto at = [&](int i, int j) {
+      return f.origin + f.u * (double(i) / k) + f.v * (double(j) / k);
+    };
+    for (int i = 0; i < k; ++i) {
+      for (int j = 0; j < k; ++j) {
+        s.polygons.push_back(polygon({at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)}));
+      }
+    }
+    box.surfaces.push_back(std::move(s));
+  }
+  return box;
+}
+
+// A link budget that runs out during the initial linking leaves receivers with only some of
+// their sources: their ranges must still hold (the residual scheme must not take the links it
+// has for all there are).
+TEST(ResidualScheme, RangesHoldWhenTheLinkBudgetRunsOutWhileLinking) {
+  const double e = 100, rho = 0.5, exact = e / (1 - rho);
+  Scene box = tiled_uniform_box(5, e, rho);
+  box.points = {{"mid", {0.5, 0.75, 0.3}, {0, 0, 1}}, {"corner", {0.05, 0.05, 1.9}, {1, 0, 0}}};
+  for (Scheme scheme : {Scheme::kConstant, Scheme::kResidual}) {
+    Targets t;
+    t.scheme = scheme;
+    t.max_relative_width = 1e-4;
+    t.budget.max_links = 6000;  // of about 22 500 initial links
+    SolveOptions o;
+    o.keep_elements = true;
+    auto r = solve(box, t, o);
+    ASSERT_TRUE(r.ok()) << r.status();
+    EXPECT_EQ(r->stats.stop_reason, StopReason::kMaxLinks);
+    for (const PointResult& p : r->points) {
+      EXPECT_LE(p.illuminance_lux.lower, exact * (1 + 1e-9)) << p.id;
+      EXPECT_GE(p.illuminance_lux.upper, exact * (1 - 1e-9)) << p.id;
+    }
+    int holding = 0;
+    for (const ElementSolution& x : r->elements) {
+      holding += x.irradiance_lux.lower <= exact * (1 + 1e-9) &&
+                 x.irradiance_lux.upper >= exact * (1 - 1e-9);
+    }
+    EXPECT_EQ(holding, static_cast<int>(r->elements.size()));
+  }
+}
+
 // A closed box whose every face emits e and reflects rho: B = e / (1 - rho) everywhere, and
 // the irradiance at every inner point and on every element is that too.
 TEST(ResidualScheme, UniformClosedBoxRangesContainTheExactValueOnEveryElement) {
@@ -160,6 +220,37 @@ TEST(ResidualScheme, UniformClosedBoxRangesContainTheExactValueOnEveryElement) {
   for (const SurfaceResult& s : r->surfaces) {
     EXPECT_LE(s.e_avg_lux.lower, exact * (1 + 1e-9)) << s.id;
     EXPECT_GE(s.e_avg_lux.upper, exact * (1 - 1e-9)) << s.id;
+  }
+}
+
+// In a closed room (proven so: scene_closure.h) the sources are centred, and a room of one
+// radiosity has no residual at all: the ranges collapse to rounding, where the constant
+// scheme stays percents wide at a budget of thousands (and, measured, the residual scheme
+// without centring 17%).
+TEST(ResidualScheme, CentringCollapsesTheRangesOfAUniformClosedRoom) {
+  const double e = 100, rho = 0.5, exact = e / (1 - rho);
+  for (int tiles : {1, 3}) {
+    Scene box = tiled_uniform_box(tiles, e, rho);
+    box.points = {{"mid", {0.5, 0.75, 0.3}, {0, 0, 1}}, {"corner", {0.05, 0.05, 1.9}, {1, 0, 0}}};
+    std::array<double, 2> widest{};
+    for (Scheme scheme : {Scheme::kConstant, Scheme::kResidual}) {
+      Targets t;
+      t.scheme = scheme;
+      t.max_relative_width = 1e-4;
+      t.budget.max_elements = 3000;
+      auto r = solve(box, t);
+      ASSERT_TRUE(r.ok()) << r.status();
+      for (const PointResult& p : r->points) {
+        EXPECT_LE(p.illuminance_lux.lower, exact * (1 + 1e-9)) << p.id;
+        EXPECT_GE(p.illuminance_lux.upper, exact * (1 - 1e-9)) << p.id;
+        widest[scheme == Scheme::kResidual] =
+            std::max(widest[scheme == Scheme::kResidual], p.illuminance_lux.width() / exact);
+      }
+    }
+    std::printf("%d x %d tiles: widest point range constant %.3g, residual %.3g of the value\n",
+                tiles, tiles, widest[0], widest[1]);
+    EXPECT_GT(widest[0], 0.01);
+    EXPECT_LT(widest[1], 1e-3);
   }
 }
 

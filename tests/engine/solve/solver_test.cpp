@@ -116,9 +116,9 @@ TEST_P(Solver, KeptElementsTileTheSurfacesAndContainTheExactIrradiance) {
 
 TEST_P(Solver, FurnaceRangesContainTheExactValueAndNarrowWithTheBudget) {
   // Every face of a closed box emits e and reflects rho: B = e / (1 - rho) everywhere, and so
-  // is the illuminance at any inner point. The shared edges of a closed box keep the lower
-  // bounds converging slowly, so this checks validity at every budget and that more budget
-  // buys narrower ranges.
+  // is the illuminance at any inner point. The shared edges of a closed box keep the constant
+  // scheme's lower bounds converging slowly, so this checks validity at every budget and that
+  // more budget buys narrower ranges.
   const double e = 100, rho = 0.5, exact = e / (1 - rho);
   Scene scene;
   const auto faces = box_faces(1, 1.5, 2);
@@ -137,6 +137,12 @@ TEST_P(Solver, FurnaceRangesContainTheExactValueAndNarrowWithTheBudget) {
       EXPECT_GE(p.illuminance_lux.upper, exact * (1 - 1e-9)) << p.id << " budget " << elements;
       widest = std::max(widest, p.illuminance_lux.width());
     }
+    if (GetParam() == Scheme::kResidual) {
+      // Centred in a proven closed room, a room of one radiosity has no residual at all.
+      EXPECT_TRUE(r.all_targets_met);
+      EXPECT_LT(widest, 1e-6 * exact);
+      continue;
+    }
     EXPECT_LT(widest, previous) << "budget " << elements;
     EXPECT_FALSE(r.all_targets_met);  // 1% is out of reach at these budgets
     EXPECT_EQ(r.stats.stop_reason, StopReason::kMaxElements) << "budget " << elements;
@@ -145,11 +151,12 @@ TEST_P(Solver, FurnaceRangesContainTheExactValueAndNarrowWithTheBudget) {
 }
 
 TEST_P(Solver, SaysWhichLimitStoppedIt) {
-  // The furnace box again, with a target out of reach: each limit in turn ends the solve.
+  // The furnace box again, lit by its ceiling alone (the uniform furnace is exact for the
+  // residual scheme), with a target out of reach: each limit in turn ends the solve.
   Scene scene;
   const auto faces = box_faces(1, 1.5, 2);
   for (int i = 0; i < 6; ++i)
-    scene.surfaces.push_back(surface(std::to_string(i), {faces[i]}, 0.5, 100));
+    scene.surfaces.push_back(surface(std::to_string(i), {faces[i]}, 0.5, i == 1 ? 100 : 0));
   scene.points = {{"mid", {0.5, 0.75, 0.3}, {0, 0, 1}}};
   auto stopped_by = [&](auto&& limit, const SolveOptions& options = {}) {
     Targets t = targets();

@@ -31,6 +31,8 @@ constexpr int kSourceSplits = 2;
 // Outward allowance for the rounding of the sums below (each a few thousand terms at most
 // of well-scaled products): far below any width a user asks for.
 constexpr double kSumRounding = 1e-10;
+// How far towards a receiver's centre a point on a contact line moves for its limit value.
+constexpr double kContactNudge = 1e-7;
 
 // A link's terms that scale with its true form factor F(y): the transfer of its source's error
 // (F [e-, e+], 6c) plus, where bounded that way, the first-order moment (|g| F max |z - c|)
@@ -60,6 +62,17 @@ double largest_sum(std::span<const ErrorItem> items, const std::vector<double>& 
     }
   }
   return fixed + knapsack_upper(scratch).value;
+}
+
+// F from y on a receiver to a source, or, where y lies on the source's boundary or plane (a
+// contact line, where F jumps), its limit from inside the receiver: F a hair's breadth
+// towards `inside`. The estimate may use any values, and so may the split form's grid
+// (6d: its enclosures hold for any corner values); the limit is what makes them fit.
+PointFormFactor collocation_form_factor(const Vec3& y, const Vec3& normal,
+                                        const ConvexPolygon& source, const Vec3& inside) {
+  const PointFormFactor p = point_form_factor(y, normal, source, Derivatives::kNone);
+  if (!p.singular) return p;
+  return point_form_factor(y + (inside - y) * kContactNudge, normal, source, Derivatives::kNone);
 }
 
 class ResidualScheme {
@@ -104,7 +117,7 @@ class ResidualScheme {
   std::vector<LinearField> h_, b_;      // irradiance (leaves) and radiosity estimates
   // Per leaf (index into leaves_): the residual and moment terms of 6d that do not scale with
   // a link's form factor, d_lo <= H - l_H - (the links' ErrorItem terms) <= d_hi; then H's
-  // error bounds. Per leaf, its links' ErrorItems (in for_each_link order).
+  // error bounds. Per leaf, its links' ErrorItems.
   std::vector<double> d_lo_, d_hi_, eh_lo_, eh_hi_, residual_width_;
   std::vector<std::vector<ErrorItem>> items_;
   std::vector<double> eb_lo_, eb_hi_;  // per element: B - l_B in [eb_lo, eb_hi]
@@ -152,8 +165,8 @@ bool ResidualScheme::estimate() {
         for (size_t v = 0; v < nv; ++v) {
           double f = l.f_est;
           if (l.candidates.empty()) {
-            const PointFormFactor p =
-                point_form_factor(r.vertices[v], r.normal, el_[l.source].poly, Derivatives::kNone);
+            const PointFormFactor p = collocation_form_factor(r.vertices[v], r.normal,
+                                                              el_[l.source].poly, centroid_[leaf]);
             evaluations_.fetch_add(1, std::memory_order_relaxed);
             if (!p.singular) f = p.F;
           }
@@ -182,20 +195,57 @@ bool ResidualScheme::estimate() {
 
 // The split form of 6d on one leaf: the summed residual at the grid points, plus per
 // sub-triangle and per link a bound of F minus its interpolant; occluded links by their range.
+// Where the scene is proven closed around the leaf (scene_closure.h), the sources' radiosities
+// are centred on a constant c first: sum F = 1 - (the missing share m), so the transfer is
+// c (1 - m) + sum (b - c) F and every per-link term scales with |b - c| (MATH.md 6d); c is
+// the better of 0 and the leaf's F-weighted mean radiosity.
 void ResidualScheme::residual_of_leaf(size_t k) {
   const int leaf = leaves_[k];
   const ConvexPolygon& r = el_[leaf].poly;
   const ElementGrid grid = element_grid(r, o_.grid);
   const size_t np = grid.points.size(), nt = grid.triangles.size();
-  std::vector<double> value(np), rounding(np, 0), f_at(np), sigma2(nt), tri_hi(nt, 0),
-      tri_lo(nt, 0);
+  double missing = 1;
+  if (in_.closure) {
+    double& known = (*in_.missing_share)[leaf];  // this leaf's own entry: no race
+    if (std::isnan(known)) known = in_.closure->missing_share_bound(r, el_[leaf].root_polygon);
+    missing = known;
+  }
+  std::array<double, 2> centre{0, 0};
+  int candidates = 1;
+  if (missing < 1) {
+    double weighted = 0, total = 0;
+    for_each_link(leaf, [&](const Link& l) {
+      weighted += b_[l.source].b * l.f_est;
+      total += l.f_est;
+    });
+    if (total > 0 && weighted > 0) {
+      centre[1] = weighted / total;
+      candidates = 2;
+    }
+  }
+  // Per grid point: the uncentred residual, its rounding, and the sums of F and of F's
+  // rounding over the unoccluded links (what centring changes).
+  std::vector<double> value(np), rounding(np, 0), f_sum(np, 0), f_rounding(np, 0), f_at(np),
+      sigma2(nt);
+  std::array<std::vector<double>, 2> tri_hi, tri_lo;
+  std::array<double, 2> curvature{0, 0};
+  for (int c = 0; c < candidates; ++c) {
+    tri_hi[c].assign(nt, 0);
+    tri_lo[c].assign(nt, 0);
+  }
   for (size_t i = 0; i < np; ++i) value[i] = -h_[leaf].at(grid.points[i]);
   double sigma2_max = 0;
   for (size_t t = 0; t < nt; ++t) {
     sigma2[t] = interpolation_sigma2(grid_triangle(grid, static_cast<int>(t), r.normal));
     sigma2_max = std::max(sigma2_max, sigma2[t]);
   }
-  double curvature = 0, moment = 0, magnitude = 0;
+  double moment = 0, magnitude = 0;
+  std::array<double, 2> ranged_width{0, 0};
+  struct Ranged {
+    int source;
+    double f_min, f_max, b, per_f;
+  };
+  std::vector<Ranged> ranged;
   std::vector<ErrorItem>& items = items_[k];
   items.clear();
   for_each_link(leaf, [&](const Link& l) {
@@ -205,16 +255,20 @@ void ResidualScheme::residual_of_leaf(size_t k) {
     // The first-order moment bound of 6c: |g . int K V (z - c)| <= |g| F max |z - c|, per
     // unit of F; for an occluded link, with its b F (the range stands for F).
     const double per_f = slope * radius_[l.source];
+    // An occluded link by its range [f_min, f_max] (an ErrorItem once c is chosen).
     if (!l.candidates.empty()) {
-      items.push_back({l.source, l.f_min, l.f_max, b + per_f, b - per_f});
+      ranged.push_back({l.source, l.f_min, l.f_max, b, per_f});
+      for (int c = 0; c < candidates; ++c) ranged_width[c] += l.f_max * std::fabs(b - centre[c]);
       return;
     }
     for (size_t i = 0; i < np; ++i) {
       const PointFormFactor p =
-          point_form_factor(grid.points[i], r.normal, s.poly, Derivatives::kNone);
+          collocation_form_factor(grid.points[i], r.normal, s.poly, centroid_[leaf]);
       f_at[i] = p.F;
       value[i] += b * p.F;
       rounding[i] += std::fabs(b) * p.abs_error;
+      f_sum[i] += p.F;
+      f_rounding[i] += p.abs_error;
     }
     evaluations_.fetch_add(static_cast<int64_t>(np), std::memory_order_relaxed);
     const PairExtent pair = pair_extent(r, s.poly);
@@ -232,7 +286,8 @@ void ResidualScheme::residual_of_leaf(size_t k) {
     // Far links: one curvature bound for the whole leaf (6d), unless the link's own range is
     // narrower, as it is for near links, where 1 / r^6 makes the curvature bound useless.
     if (curvature_here * sigma2_max <= l.f_max - l.f_min) {
-      curvature += std::fabs(b) * curvature_here;
+      for (int c = 0; c < candidates; ++c)
+        curvature[c] += std::fabs(b - centre[c]) * curvature_here;
       return;
     }
     // Near, touching or seen edge-on: per sub-triangle the narrower of the curvature bound
@@ -260,24 +315,49 @@ void ResidualScheme::residual_of_leaf(size_t k) {
       }
       up = std::min(up, bend);
       down = std::max(down, -bend);
-      tri_hi[t] += b >= 0 ? b * up : b * down;
-      tri_lo[t] += b >= 0 ? b * down : b * up;
+      for (int c = 0; c < candidates; ++c) {
+        const double w = b - centre[c];
+        tri_hi[c][t] += w >= 0 ? w * up : w * down;
+        tri_lo[c][t] += w >= 0 ? w * down : w * up;
+      }
     }
   });
-  double hi = -kInf, lo = kInf;
-  for (size_t t = 0; t < nt; ++t) {
-    double corner_hi = -kInf, corner_lo = kInf;
-    for (int c : grid.triangles[t]) {
-      corner_hi = std::max(corner_hi, value[c] + rounding[c]);
-      corner_lo = std::min(corner_lo, value[c] - rounding[c]);
+  // Each candidate's enclosure of the residual; the narrowest (with its missing share and
+  // occluded links) is kept.
+  double best_score = kInf, best_hi = 0, best_lo = 0;
+  int best = 0;
+  for (int c = 0; c < candidates; ++c) {
+    const double cc = centre[c];
+    double hi = -kInf, lo = kInf;
+    for (size_t t = 0; t < nt; ++t) {
+      double corner_hi = -kInf, corner_lo = kInf;
+      for (int i : grid.triangles[t]) {
+        const double v = value[i] + cc * (1 - f_sum[i]);
+        const double round = rounding[i] + cc * f_rounding[i];
+        corner_hi = std::max(corner_hi, v + round);
+        corner_lo = std::min(corner_lo, v - round);
+      }
+      hi = std::max(hi, corner_hi + curvature[c] * sigma2[t] + tri_hi[c][t]);
+      lo = std::min(lo, corner_lo - curvature[c] * sigma2[t] + tri_lo[c][t]);
     }
-    hi = std::max(hi, corner_hi + curvature * sigma2[t] + tri_hi[t]);
-    lo = std::min(lo, corner_lo - curvature * sigma2[t] + tri_lo[t]);
+    // The centred transfer is c (1 - m) + ...: -c m, m in [0, missing], on the low side.
+    lo -= cc * missing;
+    const double score = hi - lo + ranged_width[c];
+    if (score < best_score) {
+      best_score = score;
+      best = c;
+      best_hi = hi;
+      best_lo = lo;
+    }
   }
-  const double margin = kSumRounding * (magnitude + std::fabs(h_[leaf].b));
-  residual_width_[k] = hi - lo;
-  d_hi_[k] = hi + moment + margin;
-  d_lo_[k] = lo - moment - margin;
+  const double cc = centre[best];
+  for (const Ranged& o : ranged) {
+    items.push_back({o.source, o.f_min, o.f_max, o.b - cc + o.per_f, o.b - cc - o.per_f});
+  }
+  const double margin = kSumRounding * (magnitude + std::fabs(h_[leaf].b) + cc);
+  residual_width_[k] = best_hi - best_lo;
+  d_hi_[k] = best_hi + moment + margin;
+  d_lo_[k] = best_lo - moment - margin;
 }
 
 bool ResidualScheme::enclose_residuals() {

@@ -15,6 +15,7 @@
 #include "oneapi/tbb/task_arena.h"
 #include "src/hierarchy/element_tree.h"
 #include "src/solve/link.h"
+#include "src/visibility/scene_closure.h"
 
 namespace luxbound {
 
@@ -30,6 +31,11 @@ struct ResidualInputs {
   const std::vector<Link>& point_links;
   const std::vector<std::vector<int>>& links_of_point;
   std::span<const ResidualPoint> points;
+  // Where the scene is proven closed around a leaf, its sources are centred (MATH.md 6d);
+  // none: never. Per element, the closure's missing share, kept between passes (NaN: not
+  // known yet); sized to `elements` when `closure` is given.
+  const SceneClosure* closure = nullptr;
+  std::vector<double>* missing_share = nullptr;
 };
 
 struct ResidualOptions {

@@ -193,7 +193,9 @@ class Solver {
   // Per element, from the last residual pass (MATH.md 6f): the slope of its radiosity
   // estimate and, for leaves, the width of their residual enclosure.
   std::vector<double> residual_slope_, residual_width_;
-  int64_t residual_bytes_ = 0;  // what the last residual pass held at its peak
+  int64_t residual_bytes_ = 0;           // what the last residual pass held at its peak
+  std::optional<SceneClosure> closure_;  // built for the residual scheme
+  std::vector<double> missing_share_;    // per element, from closure_ (NaN: not yet)
   SolveStats stats_;
   // Counted from parallel link computations; copied into the stats with the results.
   mutable std::atomic<int64_t> form_factor_evaluations_{0}, shaft_tests_{0};
@@ -649,8 +651,11 @@ void Solver::apply_residual_scheme(int grid) {
   o.grid = grid;
   o.arena = &arena_;
   o.stop = [this] { return cancelled() || !time_left(); };
-  const ResidualRanges r =
-      residual_ranges({scene_, el, links_, links_into_, point_links_, links_of_point_, points}, o);
+  if (!closure_) closure_.emplace(scene_, method_);
+  missing_share_.resize(el.size(), std::numeric_limits<double>::quiet_NaN());
+  const ResidualRanges r = residual_ranges({scene_, el, links_, links_into_, point_links_,
+                                            links_of_point_, points, &*closure_, &missing_share_},
+                                           o);
   form_factor_evaluations_.fetch_add(r.form_factor_evaluations, std::memory_order_relaxed);
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   seconds_last_iteration_ += seconds;
