@@ -1,3 +1,4 @@
+add_subdirectory(photometry)
 add_subdirectory(engine)
 add_subdirectory(tools)
 add_subdirectory(render)

@@ -46,6 +46,7 @@ luxbound_test(solver_linking_test engine/solve/solver_linking_test.cpp)
 luxbound_test(bound_validity_sweep_test engine/bounds/bound_validity_sweep_test.cpp)
 luxbound_test(concavity_counterexample_test engine/bounds/concavity_counterexample_test.cpp)
 
+add_subdirectory(photometry)
 add_subdirectory(tools)
 add_subdirectory(render)
 add_subdirectory(client)
