@@ -60,3 +60,7 @@ target_include_directories(cornell_reference_test PRIVATE ${PROJECT_SOURCE_DIR}/
 target_compile_definitions(cornell_reference_test
                            PRIVATE LUXBOUND_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 gtest_discover_tests(cornell_reference_test DISCOVERY_TIMEOUT 60)
+
+# Luminaires (issue 15): direct light from photometric distributions.
+luxbound_test(direct_light_test engine/luminaire/direct_light_test.cpp)
+luxbound_test(luminaire_solve_test engine/solve/luminaire_solve_test.cpp)

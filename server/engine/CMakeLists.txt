@@ -17,6 +17,9 @@ add_library(luxbound_engine
   src/visibility/embree_polygon_scene.cpp
   src/visibility/ray_scene.cpp
   src/hierarchy/element_tree.cpp
+  src/luminaire/luminaire_geometry.cpp
+  src/luminaire/segment_visibility.cpp
+  src/luminaire/direct_light.cpp
   src/solve/knapsack.cpp
   src/solve/leaf_gathering.cpp
   src/solve/linear_field.cpp
@@ -27,7 +30,7 @@ add_library(luxbound_engine
 target_include_directories(luxbound_engine PUBLIC include PRIVATE .)
 find_package(TBB REQUIRED)
 target_link_libraries(luxbound_engine
-  PUBLIC absl::status absl::statusor absl::strings absl::str_format
+  PUBLIC luxbound_photometry absl::status absl::statusor absl::strings absl::str_format
   PRIVATE TBB::tbb luxbound_flags)
 # Ray queries of the occluders (src/visibility/ray_scene.h); Embree stays out of public headers.
 find_package(embree 3 REQUIRED)

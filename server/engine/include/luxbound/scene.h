@@ -3,10 +3,12 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "luxbound/photometry/intensity_distribution.h"
 #include "luxbound/polygon.h"
 #include "luxbound/vec3.h"
 
@@ -40,11 +42,33 @@ struct CalculationGrid {
   Vec3 normal;  // unit
 };
 
+enum class LuminaireModel {
+  kPoint,  // a point source at the photometric centre
+  kArea,   // the luminous opening as a flat emitter (not implemented: refused)
+};
+
+// A photometric luminaire: its intensity distribution (absolute candela, the bilinear model
+// of photometry/intensity_distribution.h) placed in the scene. It emits; it neither reflects
+// nor occludes.
+struct Luminaire {
+  std::string id;
+  std::shared_ptr<const photometry::IntensityDistribution> distribution;
+  Vec3 position;          // the photometric centre, m
+  Vec3 aim{0, 0, -1};     // unit: the nadir (gamma = 0; type B: H = V = 0)
+  Vec3 c0{1, 0, 0};       // the direction of the C0 plane (type B: of H = 90), not along aim
+  double multiplier = 1;  // > 0: scales the distribution (the file's TILT factor included)
+  LuminaireModel model = LuminaireModel::kPoint;
+};
+
 struct Scene {
   std::string name;
   std::vector<Surface> surfaces;
   std::vector<CalculationPoint> points;
   std::vector<CalculationGrid> grids;
+  std::vector<Luminaire> luminaires;
+  // In (0, 1]: scales every luminaire's output (EN 12464-1 maintained values). Surface
+  // exitances are not scaled.
+  double maintenance_factor = 1;
 };
 
 enum class Criterion {

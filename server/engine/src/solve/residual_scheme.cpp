@@ -160,6 +160,8 @@ bool ResidualScheme::estimate() {
           value[v] += b * f;
         }
       });
+      if (!in_.direct.empty())  // luminaires: their exact values at the vertices
+        for (size_t v = 0; v < nv; ++v) value[v] += in_.direct[leaf].at_vertex[v];
       next[k] = fit_to_vertices(r, centroid_[leaf], std::span<const double>(value.data(), nv));
       moved[k] = scale[k] = 0;
       for (size_t v = 0; v < nv; ++v) {
@@ -276,8 +278,10 @@ void ResidualScheme::residual_of_leaf(size_t k) {
   }
   const double margin = kSumRounding * (magnitude + std::fabs(h_[leaf].b));
   residual_width_[k] = hi - lo;
-  d_hi_[k] = hi + moment + margin;
-  d_lo_[k] = lo - moment - margin;
+  // Luminaires: H - l_H gains their direct light, enclosed by its range over the leaf.
+  const Range direct = in_.direct.empty() ? Range{} : in_.direct[leaf].range;
+  d_hi_[k] = hi + moment + margin + direct.upper;
+  d_lo_[k] = lo - moment - margin + direct.lower;
 }
 
 bool ResidualScheme::enclose_residuals() {

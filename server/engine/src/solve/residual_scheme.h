@@ -5,6 +5,7 @@
 // Its ranges hold on their own; the solver intersects them with the constant scheme's.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <span>
 #include <vector>
@@ -22,6 +23,13 @@ struct ResidualPoint {
   Vec3 position, normal;
 };
 
+// Direct light from luminaires, which no link carries: per element, a range valid at every
+// point and estimates at its vertices (in its polygon's order).
+struct ElementDirect {
+  Range range;
+  std::array<double, 4> at_vertex{};
+};
+
 struct ResidualInputs {
   const Scene& scene;
   const std::vector<Element>& elements;  // with the constant scheme's bounds, all valid
@@ -30,6 +38,7 @@ struct ResidualInputs {
   const std::vector<Link>& point_links;
   const std::vector<std::vector<int>>& links_of_point;
   std::span<const ResidualPoint> points;
+  std::span<const ElementDirect> direct = {};  // per element, or empty: no luminaires
 };
 
 struct ResidualOptions {

@@ -23,6 +23,7 @@
 #include "oneapi/tbb/task_arena.h"
 #include "src/bounds/kernel_derivatives.h"
 #include "src/hierarchy/element_tree.h"
+#include "src/luminaire/direct_light.h"
 #include "src/solve/knapsack.h"
 #include "src/solve/leaf_gathering.h"
 #include "src/solve/link.h"
@@ -126,6 +127,10 @@ class Solver {
     return targets_.scheme == Scheme::kResidual && guaranteed_ && !linking_stop_;
   }
   Range point_range(size_t p) const;  // irradiance at output point p, lux
+  // Luminaires (issue 15): their direct light at the output points, and over every element
+  // not yet given it (elements only get appended).
+  void link_luminaires();
+  void update_direct();
   SolveResult results() const;
   bool meets(const Range& r) const;
   bool refine_round(const SolveResult& current);
@@ -190,6 +195,10 @@ class Solver {
   double b_ceiling_ = 0;     // sup of B over the scene, E_max / (1 - rho_max) (MATH.md 4)
   LeafGathering gathering_;  // per leaf, what it gathers through links with linear bounds
   std::vector<Range> residual_points_;  // per point, the residual scheme's range (or none)
+  std::unique_ptr<DirectLight> direct_;  // null without luminaires
+  std::vector<ElementDirect> element_direct_;  // per element once update_direct() ran
+  std::vector<Range> element_direct_mean_;     // the range of its mean over each element
+  std::vector<Range> point_direct_;            // per output point
   // Per element, from the last residual pass (MATH.md 6f): the slope of its radiosity
   // estimate and, for leaves, the width of their residual enclosure.
   std::vector<double> residual_slope_, residual_width_;
@@ -455,6 +464,7 @@ absl::Status Solver::link_initial() {
 }
 
 void Solver::iterate_bounds(double tolerance) {
+  update_direct();
   auto& el = tree_.elements();
   const auto t0 = Clock::now();
   const double b_ceiling = b_ceiling_;
@@ -532,7 +542,7 @@ void Solver::iterate_bounds(double tolerance) {
   // Jacobi sweeps: every leaf gathers from the previous iterate, so the order of the leaves,
   // and with it the number of threads, cannot change the result.
   struct Next {
-    double h_min, h_max, h_est, b_min, b_max, b_est;
+    double h_min, h_max, h_est, h_mean_min, h_mean_max, b_min, b_max, b_est;
   };
   std::vector<Next> next(leaves.size());
   std::vector<double> moved(leaves.size());  // how far each leaf's bounds moved in a sweep
@@ -599,9 +609,14 @@ void Solver::iterate_bounds(double tolerance) {
           std::max(0.0, lower + *std::min_element(lower_at.begin(), lower_at.begin() + nv));
       const double h_max = dual + *std::max_element(dual_at.begin(), dual_at.begin() + nv);
       Next& n = next[k];
-      n.h_min = h_min;
-      n.h_max = std::max(h_min, h_max);
-      n.h_est = std::clamp(h_est, n.h_min, n.h_max);
+      // Luminaires' direct light, which no link carries.
+      const Range direct = direct_ ? element_direct_[leaves[k]].range : Range{};
+      const Range mean = direct_ ? element_direct_mean_[leaves[k]] : Range{};
+      n.h_min = h_min + direct.lower;
+      n.h_max = std::max(h_min, h_max) + direct.upper;
+      n.h_mean_min = h_min + mean.lower;
+      n.h_mean_max = std::max(h_min, h_max) + mean.upper;
+      n.h_est = std::clamp(h_est + mean.estimate, n.h_mean_min, n.h_mean_max);
       n.b_min = e.b_min;
       n.b_max = e.b_max;
       n.b_est = e.b_est;
@@ -619,8 +634,8 @@ void Solver::iterate_bounds(double tolerance) {
       e.h_min = n.h_min;
       e.h_max = n.h_max;
       e.h_est = n.h_est;
-      e.h_mean_min = n.h_min;
-      e.h_mean_max = n.h_max;
+      e.h_mean_min = n.h_mean_min;
+      e.h_mean_max = n.h_mean_max;
       e.b_min = n.b_min;
       e.b_max = n.b_max;
       e.b_est = n.b_est;
@@ -649,8 +664,8 @@ void Solver::apply_residual_scheme(int grid) {
   o.grid = grid;
   o.arena = &arena_;
   o.stop = [this] { return cancelled() || !time_left(); };
-  const ResidualRanges r =
-      residual_ranges({scene_, el, links_, links_into_, point_links_, links_of_point_, points}, o);
+  const ResidualRanges r = residual_ranges(
+      {scene_, el, links_, links_into_, point_links_, links_of_point_, points, element_direct_}, o);
   form_factor_evaluations_.fetch_add(r.form_factor_evaluations, std::memory_order_relaxed);
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   seconds_last_iteration_ += seconds;
@@ -727,8 +742,45 @@ Range Solver::point_range(size_t p) const {
     r.upper = std::max(r.lower, std::min(r.upper, q.upper));
     r.estimate = q.estimate;
   }
+  if (direct_) {  // both schemes' ranges leave out the luminaires' direct light
+    r.lower += point_direct_[p].lower;
+    r.upper += point_direct_[p].upper;
+    r.estimate += point_direct_[p].estimate;
+  }
   r.estimate = std::clamp(r.estimate, r.lower, r.upper);
   return r;
+}
+
+void Solver::link_luminaires() {
+  if (scene_.luminaires.empty()) return;
+  std::vector<std::pair<int, ConvexPolygon>> occluders;
+  for (int r : tree_.roots()) {
+    const Element& e = tree_.elements()[r];
+    if (e.is_occluder) occluders.push_back({e.root_polygon, e.poly});
+  }
+  direct_ = std::make_unique<DirectLight>(scene_, std::move(occluders));
+  point_direct_.resize(points_.size());
+  parallel(points_.size(), [&](size_t p) {
+    point_direct_[p] = direct_->at_point(points_[p].position, points_[p].normal);
+  });
+  update_direct();
+}
+
+void Solver::update_direct() {
+  if (!direct_) return;
+  const auto& el = tree_.elements();
+  const size_t first = element_direct_.size();
+  element_direct_.resize(el.size());
+  element_direct_mean_.resize(el.size());
+  parallel(el.size() - first, [&](size_t k) {
+    const Element& e = el[first + k];
+    ElementDirect& d = element_direct_[first + k];
+    const DirectLight::ElementRanges r = direct_->over_element(e.poly, e.root_polygon);
+    d.range = r.at_points;
+    element_direct_mean_[first + k] = r.mean;
+    for (size_t v = 0; v < e.poly.vertices.size() && v < 4; ++v)
+      d.at_vertex[v] = direct_->at_point(e.poly.vertices[v], e.poly.normal, e.root_polygon).estimate;
+  });
 }
 
 SolveResult Solver::results() const {
@@ -1029,6 +1081,18 @@ bool Solver::refine_round(const SolveResult& current) {
       scored.push_back({score, -1 - static_cast<int>(e)});
     }
   }
+  if (direct_) {
+    // Leaves whose luminaire range is wide: splitting narrows the cone of directions, the
+    // spread of h / r^3 and the partly visible part.
+    const auto& el = tree_.elements();
+    for (size_t e = 0; e < el.size() && e < element_direct_.size(); ++e) {
+      if (!el[e].leaf() || !(weight[e] > 0)) continue;
+      const double score = weight[e] * 0.75 * element_direct_[e].range.width();
+      if (!(score > 0)) continue;
+      largest = std::max(largest, score);
+      scored.push_back({score, -1 - static_cast<int>(e)});
+    }
+  }
   if (method_ == BoundMethod::kLinear) {
     const auto& el = tree_.elements();
     for (size_t e = 0; e < el.size(); ++e) {
@@ -1143,7 +1207,14 @@ absl::StatusOr<SolveResult> Solver::run() {
     e_max = std::max(e_max, s.exitance_lm_per_m2);
     rho_max = std::max(rho_max, s.reflectance);
   }
-  b_ceiling_ = e_max / (1 - rho_max);
+  // Luminaires add at most the largest direct irradiance of any root element.
+  link_luminaires();
+  double direct_max = 0;
+  for (size_t e = 0; e < element_direct_.size(); ++e) {
+    if (scene_.surfaces[tree_.elements()[e].surface].role == SurfaceRole::kNormal)
+      direct_max = std::max(direct_max, element_direct_[e].range.upper);
+  }
+  b_ceiling_ = (e_max + rho_max * direct_max) / (1 - rho_max);
   if (auto s = link_initial(); !s.ok()) return s;
   SolveResult current;
   for (int round = 0;; ++round) {
@@ -1231,6 +1302,27 @@ absl::Status validate(const Scene& scene, const Targets& targets) {
     const CalculationGrid& g = scene.grids[i];
     if (g.count_u < 1 || g.count_v < 1)
       return bad(absl::StrCat("grids[", i, "]"), "counts must be >= 1");
+  }
+  if (!(scene.maintenance_factor > 0 && scene.maintenance_factor <= 1))
+    return bad("maintenance_factor", absl::StrCat(scene.maintenance_factor, " is outside (0, 1]"));
+  std::set<std::string> luminaire_ids;
+  for (size_t i = 0; i < scene.luminaires.size(); ++i) {
+    const Luminaire& l = scene.luminaires[i];
+    const std::string f = absl::StrCat("luminaires[", i, "]");
+    if (!luminaire_ids.insert(l.id).second) return bad(f + ".id", "duplicate id \"" + l.id + "\"");
+    if (!l.distribution) return bad(f, "no photometry");
+    if (l.model != LuminaireModel::kPoint)
+      return bad(f + ".model", "AREA is not implemented yet (use POINT)");
+    auto finite = [](const Vec3& v) {
+      return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+    };
+    if (!finite(l.position)) return bad(f + ".position", "not finite");
+    if (!finite(l.aim) || !(norm(l.aim) > 0)) return bad(f + ".aim", "not a finite direction");
+    if (!finite(l.c0) || !(norm(l.c0) > 0)) return bad(f + ".c0", "not a finite direction");
+    if (!(norm(cross(l.aim, l.c0)) > 1e-6 * norm(l.aim) * norm(l.c0)))
+      return bad(f + ".c0", "parallel to aim");
+    if (!(l.multiplier > 0 && std::isfinite(l.multiplier)))
+      return bad(f + ".multiplier", absl::StrCat(l.multiplier, " is not > 0"));
   }
   if (targets.max_width_lux && !(*targets.max_width_lux > 0))
     return bad("targets.max_width_lux", "must be > 0");

@@ -1,0 +1,140 @@
+#include "src/luminaire/luminaire_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace luxbound {
+namespace {
+
+constexpr double kDeg = 180 / std::numbers::pi;
+// Angles computed here carry errors of a few ulps of pi; this covers them many times over.
+constexpr double kAngleMargin = 1e-9;  // degrees
+// Within this angle (degrees) of the pole, an azimuth is not trusted: every azimuth is taken.
+constexpr double kPoleAngle = 1e-6;
+
+Vec3 unit(const Vec3& v) { return v / norm(v); }
+
+double angle_between(const Vec3& a, const Vec3& b) {  // degrees, a and b of any length
+  return std::atan2(norm(cross(a, b)), dot(a, b)) * kDeg;
+}
+
+// The least angle (degrees) from unit `p` to the great-circle arc from a to b (the short way).
+double angle_to_arc(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const double ends = std::min(angle_between(p, a), angle_between(p, b));
+  const Vec3 n = cross(a, b);
+  const double len = norm(n);
+  if (!(len > 1e-12 * norm(a) * norm(b))) return ends;
+  const Vec3 m = n / len;
+  const Vec3 q = p - m * dot(p, m);  // p's projection onto the arc's plane
+  if (dot(cross(a, q), m) >= 0 && dot(cross(q, b), m) >= 0)
+    return std::min(ends, std::atan2(std::fabs(dot(p, m)), norm(q)) * kDeg);
+  return ends;
+}
+
+// Whether the ray from `from` along `d` meets the polygon, or comes within rounding of it
+// (true is the safe answer).
+bool ray_may_hit(const Vec3& from, const Vec3& d, std::span<const Vec3> v, const Vec3& n) {
+  const double den = dot(n, d);
+  const double h = dot(n, v[0] - from);
+  double scale = norm(d);
+  for (const Vec3& x : v) scale = std::max(scale, norm(x - from));
+  if (std::fabs(den) <= 1e-12 * norm(d)) return std::fabs(h) <= 1e-9 * scale;
+  const double t = h / den;
+  if (t < -1e-9 * scale) return false;
+  const Vec3 x = from + d * t;
+  for (size_t i = 0; i < v.size(); ++i) {
+    const Vec3& a = v[i];
+    const Vec3& b = v[(i + 1) % v.size()];
+    // Inside is to the left of each edge (counter-clockwise about n).
+    if (dot(cross(b - a, x - a), n) < -1e-9 * scale * norm(b - a)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+PolarFrame polar_frame(const Luminaire& l) {
+  const Vec3 aim = unit(l.aim);
+  const Vec3 x = unit(l.c0 - aim * dot(l.c0, aim));
+  const Vec3 up = -aim;
+  const Vec3 y = cross(up, x);
+  if (l.distribution->type() == photometry::PhotometricType::kC) {
+    return {photometry::PhotometricType::kC, aim, x, y};
+  }
+  return {photometry::PhotometricType::kB, y, aim, x};
+}
+
+TableAngles table_angles(const PolarFrame& f, const Vec3& w) {
+  const double az = std::atan2(dot(w, f.u90), dot(w, f.u0)) * kDeg;
+  const double polar = angle_between(f.pole, w);
+  if (f.type == photometry::PhotometricType::kC) return {az < 0 ? az + 360 : az, polar};
+  return {az, 90 - polar};
+}
+
+AngleBox direction_box(const PolarFrame& f, const Vec3& w) {
+  const double polar = angle_between(f.pole, w);
+  const double az = std::atan2(dot(w, f.u90), dot(w, f.u0)) * kDeg;
+  AngleBox b{az - kAngleMargin, az + kAngleMargin, std::max(0.0, polar - kAngleMargin),
+             std::min(180.0, polar + kAngleMargin),
+             polar < kPoleAngle || polar > 180 - kPoleAngle};
+  return b;
+}
+
+AngleBox polygon_box(const PolarFrame& f, const Vec3& from, std::span<const Vec3> vertices,
+                     const Vec3& n) {
+  AngleBox b;
+  const bool pole_in = ray_may_hit(from, f.pole, vertices, n);
+  const bool anti_in = ray_may_hit(from, -f.pole, vertices, n);
+  double near = 180, far = 180;  // least angles to the pole and to its antipode
+  for (size_t i = 0; i < vertices.size(); ++i) {
+    const Vec3 a = vertices[i] - from, c = vertices[(i + 1) % vertices.size()] - from;
+    near = std::min(near, angle_to_arc(f.pole, unit(a), unit(c)));
+    far = std::min(far, angle_to_arc(-f.pole, unit(a), unit(c)));
+  }
+  b.pol_lo = pole_in ? 0 : std::max(0.0, near - kAngleMargin);
+  b.pol_hi = anti_in ? 180 : std::min(180.0, 180 - far + kAngleMargin);
+  b.full_azimuth = pole_in || anti_in || b.pol_lo < kPoleAngle || b.pol_hi > 180 - kPoleAngle;
+  if (!b.full_azimuth) {
+    // The pole's line misses the polygon, so the azimuths of its points form an interval
+    // shorter than 180 degrees spanned by the vertices.
+    const Vec3 first = vertices[0] - from;
+    const double ref = std::atan2(dot(first, f.u90), dot(first, f.u0)) * kDeg;
+    double lo = 0, hi = 0;
+    for (const Vec3& v : vertices) {
+      const Vec3 d = v - from;
+      double delta = std::atan2(dot(d, f.u90), dot(d, f.u0)) * kDeg - ref;
+      if (delta > 180) delta -= 360;
+      if (delta <= -180) delta += 360;
+      lo = std::min(lo, delta);
+      hi = std::max(hi, delta);
+    }
+    if (hi - lo >= 179) {
+      b.full_azimuth = true;  // nearly edge-on about the axis: do not trust the interval
+    } else {
+      b.az_lo = ref + lo - kAngleMargin;
+      b.az_hi = ref + hi + kAngleMargin;
+    }
+  }
+  return b;
+}
+
+photometry::IntensityRange intensity_over(const photometry::IntensityDistribution& d,
+                                          const AngleBox& box) {
+  const bool c = d.type() == photometry::PhotometricType::kC;
+  const double az_lo = box.full_azimuth ? (c ? 0 : -180) : box.az_lo;
+  const double az_hi = box.full_azimuth ? (c ? 360 : 180) : box.az_hi;
+  if (c) return d.range(az_lo, az_hi, box.pol_lo, box.pol_hi);
+  // Type B azimuths are in [-180, 180]: a box across +-180 is two.
+  const double v_lo = 90 - box.pol_hi, v_hi = 90 - box.pol_lo;
+  if (az_hi > 180 || az_lo < -180) {
+    const double shift = az_hi > 180 ? -360 : 360;
+    const auto a = d.range(std::max(az_lo, -180.0), std::min(az_hi, 180.0), v_lo, v_hi);
+    const auto b = d.range(std::max(az_lo + shift, -180.0), std::min(az_hi + shift, 180.0), v_lo,
+                           v_hi);
+    return {std::min(a.min, b.min), std::max(a.max, b.max)};
+  }
+  return d.range(az_lo, az_hi, v_lo, v_hi);
+}
+
+}  // namespace luxbound
