@@ -1,5 +1,6 @@
 add_subdirectory(photometry)
 add_subdirectory(engine)
+add_subdirectory(api)
 add_subdirectory(tools)
 add_subdirectory(render)
 add_subdirectory(service)
