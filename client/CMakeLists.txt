@@ -15,6 +15,7 @@ add_library(luxbound_cli STATIC
   solve_summary.cpp
   target_flags.cpp
   scene_source.cpp
+  photometry_files.cpp
   solve_command.cpp
   import_command.cpp
   text_file.cpp

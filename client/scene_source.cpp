@@ -3,6 +3,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "client/exit_codes.h"
+#include "client/photometry_files.h"
 #include "server/api/demo_scene.h"
 #include "server/api/scene_json.h"
 
@@ -24,6 +25,10 @@ int read_scene(const SceneSource& source, v1::Scene* scene, std::ostream& err) {
   absl::StatusOr<v1::Scene> read = api::scene_from_file(source.path);
   if (read.ok()) {
     *scene = *std::move(read);
+    if (absl::Status inlined = inline_photometry_files(source.path, scene); !inlined.ok()) {
+      err << "luxbound: invalid scene: " << inlined.message() << "\n";
+      return kExitInvalidInput;
+    }
     return kExitOk;
   }
   // Unreadable JSON is an invalid scene; a file that cannot be opened is not.

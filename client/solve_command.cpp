@@ -138,7 +138,12 @@ int run_solve_command(const SolveCommandOptions& options, std::ostream& out, std
     }
   }
   print_solve_summary(*engine_scene, *targets, *result, out);
-  if (options.scene.demo) print_office_verdict(targets->criterion, *result, out);
+  if (!engine_scene->luminaires.empty()) {
+    out << "maintained values: the luminaires' output is scaled by the maintenance factor "
+        << engine_scene->maintenance_factor << "\n";
+  }
+  if (options.scene.demo || !engine_scene->luminaires.empty())
+    print_office_verdict(targets->criterion, *result, out);
   if (exit_code == kExitOk && !options.out_path.empty()) {
     out << "result written to " << options.out_path << "\n";
   }

@@ -14,6 +14,7 @@
 #include "client/criterion_names.h"
 #include "client/office_verdict.h"
 #include "client/range_format.h"
+#include "luxbound/photometry/photometry.h"
 #include "server/api/demo_scene.h"
 #include "server/api/text_escape.h"
 
@@ -170,6 +171,22 @@ std::optional<Worst> find_worst(const Scene* scene, const SolveResult& result,
   return worst;
 }
 
+// What each luminaire's file was read as, so that users see it was read as meant.
+void print_luminaires(const Scene& scene, std::ostream& out) {
+  out << "luminaires (POINT model; as placed: multiplier and TILT factor applied, maintenance "
+         "factor "
+      << absl::StrFormat("%.3g", scene.maintenance_factor) << " not):\n";
+  TextTable table({"luminaire", "flux lm", "max cd", "beam C0-C180", "beam C90-C270"});
+  for (const Luminaire& l : scene.luminaires) {
+    const photometry::PhotometricSummary p = photometry::summarize(*l.distribution);
+    table.add({l.id, absl::StrFormat("%.0f", p.flux_lm * l.multiplier),
+               absl::StrFormat("%.0f", p.max_intensity_cd * l.multiplier),
+               absl::StrFormat("%.1f deg", p.beam_angle_deg),
+               absl::StrFormat("%.1f deg", p.beam_angle_90_deg)});
+  }
+  table.print(out);
+}
+
 }  // namespace
 
 void print_solve_summary(const SummaryContext& context, const SolveResult& result,
@@ -196,6 +213,7 @@ void print_solve_summary(const SummaryContext& context, const SolveResult& resul
       criterion_name(context.criterion), st.seconds_total < 10 ? 2 : 1, st.seconds_total,
       st.elements, st.links, rounds, st.form_factor_evaluations,
       context.from_server ? " of the server" : "", st.peak_memory_bytes / 1048576.0);
+  if (scene != nullptr && !scene->luminaires.empty()) print_luminaires(*scene, out);
   if (criterion_is_guaranteed(context.criterion)) {
     out << "ranges are guaranteed: the exact value lies inside every lo\u2013hi range (rounded "
            "outward)\n";

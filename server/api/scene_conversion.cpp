@@ -1,9 +1,12 @@
 #include "server/api/scene_conversion.h"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
+#include "luxbound/photometry/photometry.h"
 #include "luxbound/polygon.h"
 #include "luxbound/vec3.h"
 #include "server/api/scene_validation.h"
@@ -64,6 +67,30 @@ T or_default(T value, T fallback) {
   return value == 0 ? fallback : value;
 }
 
+constexpr double kDegree = 3.14159265358979323846 / 180;
+
+absl::StatusOr<Luminaire> to_engine_luminaire(const v1::Luminaire& in, const std::string& path) {
+  const bool ies = in.photometry_case() == v1::Luminaire::kIes;
+  const auto file = ies ? photometry::parse_ies(in.ies()) : photometry::parse_ldt(in.ldt());
+  if (!file.ok()) {
+    return absl::InternalError(absl::StrCat("validated scene failed to convert: ", path, ": ",
+                                            std::string(file.status().message())));
+  }
+  Luminaire out;
+  out.id = in.id();
+  out.distribution = file->distribution;
+  out.position = to_vec3(in.position());
+  if (in.has_aim()) out.aim = unit(in.aim());
+  if (in.has_c0()) out.c0 = unit(in.c0());
+  // TILT=INCLUDE: the lamp output at the luminaire's tilt from its measured (nadir down)
+  // orientation.
+  const double tilt = std::acos(std::clamp(-out.aim.z, -1.0, 1.0)) / kDegree;
+  out.multiplier = or_default(in.multiplier(), 1.0) * photometry::tilt_factor(*file, tilt);
+  out.model = in.model() == v1::Luminaire::MODEL_AREA ? LuminaireModel::kArea
+                                                      : LuminaireModel::kPoint;
+  return out;
+}
+
 }  // namespace
 
 absl::StatusOr<Scene> to_engine_scene(const v1::Scene& scene,
@@ -91,6 +118,13 @@ absl::StatusOr<Scene> to_engine_scene(const v1::Scene& scene,
                          to_vec3(grid.edge_v()), static_cast<int>(grid.count_u()),
                          static_cast<int>(grid.count_v()), unit(grid.normal())});
   }
+  for (int i = 0; i < scene.luminaires_size(); ++i) {
+    absl::StatusOr<Luminaire> l =
+        to_engine_luminaire(scene.luminaires(i), absl::StrCat("luminaires[", i, "]"));
+    if (!l.ok()) return l.status();
+    out.luminaires.push_back(*std::move(l));
+  }
+  out.maintenance_factor = or_default(scene.maintenance_factor(), 1.0);
   return out;
 }
 

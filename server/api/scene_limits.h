@@ -19,6 +19,10 @@ inline constexpr int64_t kMaxIdLength = 128;
 // luminaires have 1e3 to 1e5. The bound keeps every computed range finite: illuminance and
 // its bounds are exitances times factors far below 1e290, so nothing overflows to Infinity.
 inline constexpr double kMaxExitance = 1e12;
+inline constexpr int64_t kMaxLuminaires = 10000;
+// The photometric files of all luminaires together, bytes (each is at most
+// photometry::kMaxFileBytes).
+inline constexpr int64_t kMaxPhotometryBytes = int64_t{64} << 20;
 // validate_scene and validate_targets list at most this many violations, then one more that
 // counts the rest, so that a huge bad scene gets a bounded answer.
 inline constexpr int64_t kMaxViolations = 1000;

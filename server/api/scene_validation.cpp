@@ -15,6 +15,7 @@
 #include "absl/strings/escaping.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/strip.h"
+#include "luxbound/photometry/photometry.h"
 #include "luxbound/polygon.h"
 #include "luxbound/vec3.h"
 #include "server/api/scene_limits.h"
@@ -310,6 +311,77 @@ void check_points_and_grids(Violations& out, const v1::Scene& scene) {
   }
 }
 
+// The luminaire's photometry parses (field ies or ldt), or why not.
+void check_photometry(Violations& out, const std::string& path, const v1::Luminaire& l) {
+  switch (l.photometry_case()) {
+    case v1::Luminaire::kIes:
+    case v1::Luminaire::kLdt: {
+      const bool ies = l.photometry_case() == v1::Luminaire::kIes;
+      const auto parsed = ies ? photometry::parse_ies(l.ies()) : photometry::parse_ldt(l.ldt());
+      if (!parsed.ok()) out.add(path + (ies ? ".ies" : ".ldt"), std::string(parsed.status().message()));
+      return;
+    }
+    case v1::Luminaire::kIesFile:
+    case v1::Luminaire::kLdtFile: {
+      const bool ies = l.photometry_case() == v1::Luminaire::kIesFile;
+      out.add(path + (ies ? ".ies_file" : ".ldt_file"),
+              absl::StrCat("is a file path, which only the luxbound command line reads: send the "
+                           "file's text in ",
+                           ies ? "ies" : "ldt"));
+      return;
+    }
+    case v1::Luminaire::PHOTOMETRY_NOT_SET:
+      out.add(path, "has no photometry: set ies or ldt (in scene files also ies_file or ldt_file)");
+      return;
+  }
+}
+
+void check_luminaires(Violations& out, const v1::Scene& scene) {
+  if (scene.luminaires_size() > kMaxLuminaires) {
+    out.add("luminaires", absl::StrCat("has ", scene.luminaires_size(),
+                                       " luminaires, the limit is ", kMaxLuminaires));
+    return;
+  }
+  int64_t bytes = 0;
+  for (const v1::Luminaire& l : scene.luminaires())
+    bytes += static_cast<int64_t>(l.ies().size() + l.ldt().size());
+  if (bytes > kMaxPhotometryBytes) {
+    out.add("luminaires", absl::StrCat("have ", bytes, " bytes of photometric files in all, the "
+                                       "limit is ", kMaxPhotometryBytes));
+    return;
+  }
+  IdRegistry ids;
+  for (int i = 0; i < scene.luminaires_size(); ++i) {
+    const v1::Luminaire& l = scene.luminaires(i);
+    const std::string path = absl::StrCat("luminaires[", i, "]");
+    ids.check(out, path + ".id", l.id(), "luminaires", i);
+    check_photometry(out, path, l);
+    check_position(out, path + ".position", l.position());
+    const bool aim_ok = !l.has_aim() || check_direction(out, path + ".aim", l.aim());
+    const bool c0_ok = !l.has_c0() || check_direction(out, path + ".c0", l.c0());
+    if (aim_ok && c0_ok) {
+      const Vec3 aim = l.has_aim() ? unit(to_vec3(l.aim())) : Vec3{0, 0, -1};
+      const Vec3 c0 = l.has_c0() ? unit(to_vec3(l.c0())) : Vec3{1, 0, 0};
+      if (norm(cross(aim, c0)) <= 1e-6) {
+        out.add(path + ".c0", "is parallel to aim: the C0 plane must be off the nadir axis");
+      }
+    }
+    if (check_finite(out, path + ".multiplier", l.multiplier()) && l.multiplier() < 0) {
+      out.add(path + ".multiplier",
+              absl::StrCat(num(l.multiplier()), " is negative, must be > 0 (0 means 1)"));
+    }
+    if (!v1::Luminaire::Model_IsValid(l.model())) {
+      out.add(path + ".model", absl::StrCat(l.model(), " is not a valid model"));
+    } else if (l.model() == v1::Luminaire::MODEL_AREA) {
+      out.add(path + ".model", "MODEL_AREA is not implemented yet: use MODEL_POINT");
+    }
+  }
+  const double m = scene.maintenance_factor();
+  if (check_finite(out, "maintenance_factor", m) && !(m >= 0 && m <= 1)) {
+    out.add("maintenance_factor", absl::StrCat(num(m), " is outside (0, 1] (0 means 1)"));
+  }
+}
+
 void check_budget_count(Violations& out, const std::string& field, int64_t value) {
   if (value < 0) {
     out.add(field, absl::StrCat(value, " is negative, must be >= 0 (0 means the default)"));
@@ -337,6 +409,7 @@ std::vector<FieldViolation> validate_scene(const v1::Scene& scene) {
   Violations out;
   check_surfaces(out, scene);
   check_points_and_grids(out, scene);
+  check_luminaires(out, scene);
   return std::move(out).take();
 }
 

@@ -236,3 +236,41 @@ TEST(ToEngineScene, ExitanceAtTheLimitGivesFiniteRangesAndAboveIsRefused) {
 
 }  // namespace
 }  // namespace luxbound::api
+
+namespace luxbound::api {
+namespace {
+
+TEST(ToEngineScene, ConvertsLuminairesWithTheirDefaultsAndTilt) {
+  v1::Scene scene;
+  auto* a = scene.add_luminaires();
+  a->set_id("a");
+  a->set_ies("IESNA:LM-63-2002\nTILT=NONE\n1 1000 2 3 1 1 2 0 0 0\n1 1 1\n0 45 90\n0\n100 80 0\n");
+  a->mutable_position()->set_z(2.5);
+  auto* b = scene.add_luminaires();
+  b->set_id("b");
+  // TILT=INCLUDE: 0.8 at 90 degrees of tilt; aimed sideways, so tilted by 90 degrees.
+  b->set_ies(
+      "IESNA:LM-63-2002\nTILT=INCLUDE\n1\n2\n0 90\n1 0.8\n1 1000 1 3 1 1 2 0 0 0\n1 1 1\n0 45 90\n"
+      "0\n100 80 0\n");
+  b->mutable_aim()->set_x(3);
+  b->mutable_c0()->set_z(1);
+  b->set_multiplier(1.5);
+  scene.set_maintenance_factor(0.8);
+  const absl::StatusOr<Scene> out = to_engine_scene(scene);
+  ASSERT_TRUE(out.ok()) << out.status();
+  ASSERT_EQ(out->luminaires.size(), 2u);
+  const Luminaire& la = out->luminaires[0];
+  EXPECT_EQ(la.id, "a");
+  EXPECT_EQ(la.aim, (Vec3{0, 0, -1}));
+  EXPECT_EQ(la.c0, (Vec3{1, 0, 0}));
+  EXPECT_EQ(la.multiplier, 1);
+  EXPECT_EQ(la.position, (Vec3{0, 0, 2.5}));
+  EXPECT_DOUBLE_EQ(la.distribution->at(0, 22.5), 2 * 90);  // the candela multiplier is 2
+  const Luminaire& lb = out->luminaires[1];
+  EXPECT_EQ(lb.aim, (Vec3{1, 0, 0}));
+  EXPECT_NEAR(lb.multiplier, 1.5 * 0.8, 1e-12);
+  EXPECT_EQ(out->maintenance_factor, 0.8);
+}
+
+}  // namespace
+}  // namespace luxbound::api

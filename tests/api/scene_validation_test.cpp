@@ -210,3 +210,49 @@ TEST(ValidateTargets, ZeroWidthIsInvalidAndOneIsTheLargestRelativeWidth) {
 
 }  // namespace
 }  // namespace luxbound::api
+
+namespace luxbound::api {
+namespace {
+
+const char* const kGoodIes =
+    "IESNA:LM-63-2002\nTILT=NONE\n1 1000 1 3 1 1 2 0 0 0\n1 1 1\n0 45 90\n0\n100 80 0\n";
+
+TEST(ValidateScene, LuminaireProblemsHaveTheirFieldPaths) {
+  v1::Scene scene;
+  auto* good = scene.add_luminaires();
+  good->set_id("good");
+  good->set_ies(kGoodIes);
+  auto* bad_file = scene.add_luminaires();
+  bad_file->set_id("bad-file");
+  bad_file->set_ies(std::string(kGoodIes).replace(std::string(kGoodIes).find("0 45 90"), 7, "0 45"));
+  auto* placement = scene.add_luminaires();
+  placement->set_id("good");
+  placement->set_ldt("x");
+  placement->mutable_aim()->set_x(1);
+  placement->mutable_c0()->set_x(-2);
+  placement->set_multiplier(-1);
+  placement->set_model(v1::Luminaire::MODEL_AREA);
+  auto* none = scene.add_luminaires();
+  none->set_id("none");
+  auto* path = scene.add_luminaires();
+  path->set_id("path");
+  path->set_ies_file("a.ies");
+  scene.set_maintenance_factor(1.5);
+  EXPECT_THAT(
+      lines(validate_scene(scene)),
+      ElementsAre(
+          "luminaires[1].ies: line 5: expected 3 vertical angles, found 2",
+          "luminaires[2].id: \"good\" is also the id of luminaires[0]",
+          "luminaires[2].ldt: line 1: the file ends before line 2",
+          "luminaires[2].c0: is parallel to aim: the C0 plane must be off the nadir axis",
+          "luminaires[2].multiplier: -1 is negative, must be > 0 (0 means 1)",
+          "luminaires[2].model: MODEL_AREA is not implemented yet: use MODEL_POINT",
+          "luminaires[3]: has no photometry: set ies or ldt (in scene files also ies_file or "
+          "ldt_file)",
+          "luminaires[4].ies_file: is a file path, which only the luxbound command line reads: "
+          "send the file's text in ies",
+          "maintenance_factor: 1.5 is outside (0, 1] (0 means 1)"));
+}
+
+}  // namespace
+}  // namespace luxbound::api

@@ -64,3 +64,14 @@ target_compile_definitions(luxbound_secure_cli_test
 add_dependencies(luxbound_secure_cli_test luxbound luxbound-server)
 gtest_discover_tests(luxbound_secure_cli_test DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 180 LABELS service)
+
+# Photometric luminaires through the command line (issue 15).
+add_executable(luxbound_photometry_cli_test luxbound_photometry_cli_test.cpp)
+target_link_libraries(luxbound_photometry_cli_test PRIVATE luxbound_flags GTest::gmock
+                                                           GTest::gtest_main absl::strings)
+target_include_directories(luxbound_photometry_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(luxbound_photometry_cli_test
+                           PRIVATE LUXBOUND_PATH="$<TARGET_FILE:luxbound>"
+                                   LUXBOUND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(luxbound_photometry_cli_test luxbound)
+gtest_discover_tests(luxbound_photometry_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

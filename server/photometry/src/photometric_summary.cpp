@@ -6,16 +6,24 @@
 namespace luxbound::photometry {
 namespace {
 
-// How far from 0 along t, over the nodes `ts` (ascending, >= 0), f stays >= half: f is linear
-// between consecutive nodes, so the crossing is solved exactly.
+// Along one plane through the photometric axis, f(t) for t in [-extent, extent] (t < 0 is
+// the opposite half-plane): the full angle between the outermost directions where f is at
+// least half its peak in that plane, bracketing the peak. f is piecewise linear; sampled
+// every 0.01 degree, which is the summary's resolution.
 template <typename F>
-double half_extent(const std::vector<double>& ts, const F& f, double half) {
-  if (ts.empty() || !(f(ts.front()) >= half)) return ts.empty() ? 0 : ts.front();
-  for (size_t k = 0; k + 1 < ts.size(); ++k) {
-    const double a = f(ts[k]), b = f(ts[k + 1]);
-    if (b < half) return ts[k] + (a - half) / (a - b) * (ts[k + 1] - ts[k]);
+double beam_angle(double extent, const F& f) {
+  constexpr double kStep = 0.01;
+  const int n = static_cast<int>(std::ceil(extent / kStep));
+  double peak = 0, peak_t = 0;
+  for (int k = -n; k <= n; ++k) {
+    const double t = k * kStep, v = f(t);
+    if (v > peak) peak = v, peak_t = t;
   }
-  return ts.back();
+  if (!(peak > 0)) return 0;
+  double lo = peak_t, hi = peak_t;
+  while (lo - kStep >= -extent && f(lo - kStep) >= peak / 2) lo -= kStep;
+  while (hi + kStep <= extent && f(hi + kStep) >= peak / 2) hi += kStep;
+  return hi - lo;
 }
 
 }  // namespace
@@ -35,37 +43,15 @@ PhotometricSummary summarize(const IntensityDistribution& d) {
   s.flux_lm = d.flux();
   s.max_intensity_cd = d.max_intensity();
   if (d.type() == PhotometricType::kC) {
-    std::vector<double> gammas;
-    for (double g : d.polars())
-      if (g >= 0) gammas.push_back(g);
-    auto plane = [&](double c) {
-      double peak = 0;
-      for (double g : gammas) peak = std::max(peak, d.at(c, g));
-      return peak;
-    };
     for (int k = 0; k < 2; ++k) {
       const double c = 90.0 * k;
-      const double half = 0.5 * std::max(plane(c), plane(c + 180));
-      const double e = half_extent(gammas, [&](double g) { return d.at(c, g); }, half) +
-                       half_extent(gammas, [&](double g) { return d.at(c + 180, g); }, half);
-      (k == 0 ? s.beam_angle_deg : s.beam_angle_90_deg) = half > 0 ? e : 0;
+      const double e = beam_angle(180, [&](double t) { return t >= 0 ? d.at(c, t) : d.at(c + 180, -t); });
+      (k == 0 ? s.beam_angle_deg : s.beam_angle_90_deg) = e;
     }
   } else {
     // Type B: along V = 0 (H either way) and along H = 0 (V either way).
-    std::vector<double> hs, vs;
-    for (double h : d.azimuths())
-      if (h >= 0) hs.push_back(h);
-    for (double v : d.polars())
-      if (v >= 0) vs.push_back(v);
-    double peak_h = 0, peak_v = 0;
-    for (double h : d.azimuths()) peak_h = std::max(peak_h, d.at(h, 0));
-    for (double v : d.polars()) peak_v = std::max(peak_v, d.at(0, v));
-    const double e_h = half_extent(hs, [&](double h) { return d.at(h, 0); }, peak_h / 2) +
-                       half_extent(hs, [&](double h) { return d.at(-h, 0); }, peak_h / 2);
-    const double e_v = half_extent(vs, [&](double v) { return d.at(0, v); }, peak_v / 2) +
-                       half_extent(vs, [&](double v) { return d.at(0, -v); }, peak_v / 2);
-    s.beam_angle_deg = peak_h > 0 ? e_h : 0;
-    s.beam_angle_90_deg = peak_v > 0 ? e_v : 0;
+    s.beam_angle_deg = beam_angle(180, [&](double h) { return d.at(h, 0); });
+    s.beam_angle_90_deg = beam_angle(90, [&](double v) { return d.at(0, v); });
   }
   return s;
 }
