@@ -72,11 +72,11 @@ FUZZ_SECONDS ?= 60
 # service and render libraries they need): what CI does, to keep within its time.
 WITH_SERVICE ?= 1
 ifeq ($(WITH_SERVICE),1)
-FUZZ_TARGETS := scene_json_fuzzer obj_import_fuzzer ff_request_fuzzer service_request_fuzzer
+FUZZ_TARGETS := scene_json_fuzzer obj_import_fuzzer ff_request_fuzzer photometry_fuzzer service_request_fuzzer
 SANITIZE_TARGET := sanitize-tests
 SANITIZE_LEFT_OUT :=
 else
-FUZZ_TARGETS := scene_json_fuzzer obj_import_fuzzer ff_request_fuzzer
+FUZZ_TARGETS := scene_json_fuzzer obj_import_fuzzer ff_request_fuzzer photometry_fuzzer
 SANITIZE_TARGET := sanitize-tests-core
 SANITIZE_LEFT_OUT := |fuzz_replay_service_request_fuzzer
 endif

@@ -31,4 +31,5 @@ luxbound_fuzz_target(ff_request_fuzzer ff_request_fuzzer.cpp
                              ${PROJECT_SOURCE_DIR}/server/tools/line_reader.cpp
                      LIBS luxbound_engine nlohmann_json::nlohmann_json absl::status
                           absl::statusor absl::strings)
+luxbound_fuzz_target(photometry_fuzzer photometry_fuzzer.cpp LIBS luxbound_photometry)
 luxbound_fuzz_target(service_request_fuzzer service_request_fuzzer.cpp LIBS luxbound_service)

@@ -13,6 +13,12 @@ constexpr double kAngleMargin = 1e-9;  // degrees
 // Within this angle (degrees) of the pole, an azimuth is not trusted: every azimuth is taken.
 constexpr double kPoleAngle = 1e-6;
 
+// An azimuth's rounding grows as 1 / sin(polar) towards the pole (degrees, with room).
+double azimuth_margin(double polar_lo, double polar_hi) {
+  const double s = std::min(std::sin(polar_lo / kDeg), std::sin(polar_hi / kDeg));
+  return kAngleMargin + 1e-12 / std::max(s, 1e-300);
+}
+
 Vec3 unit(const Vec3& v) { return v / norm(v); }
 
 double angle_between(const Vec3& a, const Vec3& b) {  // degrees, a and b of any length
@@ -75,7 +81,8 @@ TableAngles table_angles(const PolarFrame& f, const Vec3& w) {
 AngleBox direction_box(const PolarFrame& f, const Vec3& w) {
   const double polar = angle_between(f.pole, w);
   const double az = std::atan2(dot(w, f.u90), dot(w, f.u0)) * kDeg;
-  AngleBox b{az - kAngleMargin, az + kAngleMargin, std::max(0.0, polar - kAngleMargin),
+  const double m = azimuth_margin(polar, polar);
+  AngleBox b{az - m, az + m, std::max(0.0, polar - kAngleMargin),
              std::min(180.0, polar + kAngleMargin),
              polar < kPoleAngle || polar > 180 - kPoleAngle};
   return b;
@@ -112,8 +119,9 @@ AngleBox polygon_box(const PolarFrame& f, const Vec3& from, std::span<const Vec3
     if (hi - lo >= 179) {
       b.full_azimuth = true;  // nearly edge-on about the axis: do not trust the interval
     } else {
-      b.az_lo = ref + lo - kAngleMargin;
-      b.az_hi = ref + hi + kAngleMargin;
+      const double m = azimuth_margin(b.pol_lo, b.pol_hi);
+      b.az_lo = ref + lo - m;
+      b.az_hi = ref + hi + m;
     }
   }
   return b;
