@@ -172,6 +172,33 @@ TEST_F(LightingAnalysisServiceTest, AnInvalidSceneGetsOneFieldViolationPerProble
   EXPECT_EQ(listed.jobs_size(), 0) << "an invalid submission must not be stored";
 }
 
+TEST_F(LightingAnalysisServiceTest, ScenesWithPhotometricLuminairesSolveAsLocally) {
+  luxbound::v1::Scene scene = testing::tiny_scene();
+  luxbound::v1::Luminaire* l = scene.add_luminaires();
+  l->set_id("downlight");
+  l->set_ies("IESNA:LM-63-2002\nTILT=NONE\n1 1000 1 3 1 1 2 0 0 0\n1 1 1\n0 45 90\n0\n500 300 0\n");
+  l->mutable_position()->set_z(2);
+  scene.set_maintenance_factor(0.8);
+  const luxbound::v1::Targets targets = testing::loose_targets();
+  const Job submitted = submit_ok(scene, targets);
+  const testing::Watched watched = watch(*stub_, submitted.name());
+  ASSERT_TRUE(watched.status.ok()) << watched.status.error_message();
+  EXPECT_EQ(watched.events.back().state(), Job::SUCCEEDED);
+  luxbound::v1::SolveResult result;
+  ASSERT_TRUE(get_result(submitted.name(), &result).ok());
+  testing::clear_run_dependent_stats(&result);
+  EXPECT_EQ(api::result_to_json(result), api::result_to_json(testing::local_result(scene, targets)));
+
+  // A file path is the command line's to resolve: the service refuses it with its field.
+  l->set_ies_file("downlight.ies");
+  Job job;
+  const grpc::Status status = submit(*stub_, scene, targets, &job);
+  ASSERT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  using Violation = google::rpc::BadRequest::FieldViolation;
+  EXPECT_THAT(bad_request_of(status).field_violations(),
+              Contains(Property(&Violation::field, "scene.luminaires[0].ies_file")));
+}
+
 // 1500 problems once made the BadRequest details exceed gRPC's 8 KiB metadata limit, and the
 // client got RESOURCE_EXHAUSTED instead of any of them. Now the first are listed and the last
 // entry counts the rest, within a few KiB.
