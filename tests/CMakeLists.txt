@@ -47,6 +47,7 @@ luxbound_test(solver_linking_test engine/solve/solver_linking_test.cpp)
 luxbound_test(bound_validity_sweep_test engine/bounds/bound_validity_sweep_test.cpp)
 luxbound_test(concavity_counterexample_test engine/bounds/concavity_counterexample_test.cpp)
 
+add_subdirectory(photometry)
 add_subdirectory(tools)
 add_subdirectory(render)
 add_subdirectory(api)
@@ -61,3 +62,7 @@ target_include_directories(cornell_reference_test PRIVATE ${PROJECT_SOURCE_DIR}/
 target_compile_definitions(cornell_reference_test
                            PRIVATE LUXBOUND_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 gtest_discover_tests(cornell_reference_test DISCOVERY_TIMEOUT 60)
+
+# Luminaires (issue 15): direct light from photometric distributions.
+luxbound_test(direct_light_test engine/luminaire/direct_light_test.cpp)
+luxbound_test(luminaire_solve_test engine/solve/luminaire_solve_test.cpp)
