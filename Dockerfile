@@ -58,6 +58,8 @@ RUN apt-get update \
       libfmt9 \
       libopenimageio2.4 \
       libsqlite3-0 \
+      libpqxx-6.4 \
+      libpq5 \
       libssl3 \
       libtinyobjloader2rc10 \
       fonts-dejavu-core \

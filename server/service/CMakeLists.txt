@@ -1,10 +1,14 @@
-# The gRPC jobs service: job store (SQLite), worker pool, progress broadcast, the
+# The gRPC jobs service: job stores (SQLite; PostgreSQL for replicas), worker pool, progress broadcast, the
 # LightingAnalysis implementation and the server assembly that luxbound-server runs.
 find_package(gRPC CONFIG REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(spdlog REQUIRED)
 # Token hashes (SHA-256) and PEM checks; gRPC itself links the same OpenSSL.
 find_package(OpenSSL REQUIRED)
+# The PostgreSQL job store (Debian's libpqxx-dev is libpqxx 6.4, over libpq).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PQXX REQUIRED IMPORTED_TARGET libpqxx)
+pkg_check_modules(PQ REQUIRED IMPORTED_TARGET libpq)
 
 add_library(luxbound_service STATIC
   bearer_auth.cpp
@@ -19,6 +23,7 @@ add_library(luxbound_service STATIC
   luxbound_server.cpp
   map_request_proto.cpp
   page_token.cpp
+  postgres_job_store.cpp
   render_map_rpc.cpp
   request_fingerprint.cpp
   retention_sweeper.cpp
@@ -41,6 +46,6 @@ add_library(luxbound_service STATIC
 target_include_directories(luxbound_service PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(luxbound_service
   PUBLIC luxbound_service_proto luxbound_client_core luxbound_engine luxbound_render gRPC::grpc++
-         gRPC::grpc++_reflection SQLite::SQLite3 OpenSSL::Crypto spdlog::spdlog absl::status absl::statusor
+         gRPC::grpc++_reflection SQLite::SQLite3 PkgConfig::PQXX PkgConfig::PQ OpenSSL::Crypto spdlog::spdlog absl::status absl::statusor
          absl::strings absl::str_format absl::time
   PRIVATE luxbound_flags)

@@ -9,6 +9,25 @@ function(luxbound_service_test name src)
 endfunction()
 
 luxbound_service_test(sqlite_job_store_test sqlite_job_store_test.cpp)
+
+# The store behaviour suite against SQLite and PostgreSQL. Each test process starts its own
+# PostgreSQL (postgres_test_server.h, about 1 s), so the PostgreSQL cases run in one process
+# each binary rather than one process per case.
+function(luxbound_postgres_test name src)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE luxbound_service luxbound_flags GTest::gmock
+                                        GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+endfunction()
+luxbound_postgres_test(job_store_test job_store_test.cpp)
+gtest_discover_tests(job_store_test DISCOVERY_TIMEOUT 60 TEST_FILTER "*/sqlite"
+                     PROPERTIES LABELS service)
+add_test(NAME job_store_test.postgresql COMMAND job_store_test --gtest_filter=*/postgresql)
+luxbound_postgres_test(postgres_job_store_test postgres_job_store_test.cpp)
+add_test(NAME postgres_job_store_test COMMAND postgres_job_store_test)
+set_tests_properties(job_store_test.postgresql postgres_job_store_test
+                     PROPERTIES LABELS "service;postgresql" TIMEOUT 120
+                                SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 luxbound_service_test(store_integrity_test store_integrity_test.cpp)
 luxbound_service_test(store_write_monitor_test store_write_monitor_test.cpp)
 luxbound_service_test(stream_result_rpc_test stream_result_rpc_test.cpp)
