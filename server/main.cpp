@@ -31,6 +31,7 @@ struct Flags {
   ServerOptions server;
   double retention_hours = 168;
   double shutdown_grace_seconds = 20;
+  double lease_seconds = 15;
   bool no_reflection = false;  // the default since reflection is off; kept for old configs
   std::string log_level = "info";
   std::string log_format = "text";
@@ -49,8 +50,21 @@ void add_flags(CLI::App& app, Flags& flags, CLI::Option** threads_option) {
   app.add_option("--listen", flags.server.listen,
                  "HOST:PORT to listen on (IPv6 hosts in brackets); port 0 picks a free port")
       ->capture_default_str();
+  app.add_option("--store", flags.server.store,
+                 "job store: sqlite (in --data-dir, one server) or a PostgreSQL URL "
+                 "postgresql://HOST[:PORT]/DATABASE?user=USER shared by replicas; no password "
+                 "in it: PGPASSWORD or a password file (PGPASSFILE, ~/.pgpass)")
+      ->capture_default_str();
   app.add_option("--data-dir", flags.server.data_dir,
-                 "directory of the job store (jobs.sqlite3); created if missing")
+                 "directory of the SQLite job store (jobs.sqlite3); created if missing")
+      ->capture_default_str();
+  app.add_option("--replica-id", flags.server.replica_id,
+                 "this server's name in the job leases (default: host name and a random "
+                 "suffix, new at every start)");
+  app.add_option("--lease-seconds", flags.lease_seconds,
+                 "how long a claimed job stays leased without a heartbeat; a job whose server "
+                 "died is re-queued by another replica after this, s (0.5 to 3600)")
+      ->check(CLI::Range(0.5, 3600.0))
       ->capture_default_str();
   app.add_option("--workers", flags.server.workers, "jobs solved at once")
       ->check(CLI::Range(1, 1024))
@@ -152,6 +166,7 @@ int run(int argc, char** argv) {
   flags.server.retention = flags.retention_hours == 0 ? absl::ZeroDuration()
                                                       : absl::Seconds(flags.retention_hours * 3600);
   flags.server.shutdown_grace = absl::Seconds(flags.shutdown_grace_seconds);
+  flags.server.lease = absl::Seconds(flags.lease_seconds);
   if (absl::Status s = luxbound::service::configure_logging(
           flags.log_level, flags.log_format == "json" ? LogFormat::kJson : LogFormat::kText);
       !s.ok()) {

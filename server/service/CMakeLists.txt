@@ -12,12 +12,14 @@ pkg_check_modules(PQ REQUIRED IMPORTED_TARGET libpq)
 
 add_library(luxbound_service STATIC
   bearer_auth.cpp
+  database_url.cpp
   eta.cpp
   grpc_status.cpp
   job_events.cpp
   job_id.cpp
   job_proto.cpp
   job_runner.cpp
+  lease_keeper.cpp
   lighting_analysis_service.cpp
   logging.cpp
   luxbound_server.cpp

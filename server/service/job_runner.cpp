@@ -72,7 +72,7 @@ absl::StatusOr<luxbound::SolveResult> guarded_solve(const EngineInput& input,
 // job already finished: that counts as stored.
 absl::Status store_outcome(const std::string& id, const JobOutcome& outcome,
                            const RunningJobs::Entry& entry, JobStore& store, spdlog::logger& log) {
-  absl::Status stored = store.finish(id, outcome);
+  absl::Status stored = store.finish(id, entry.lease, outcome);
   absl::Duration pause = kOutcomeRetryFirstPause;
   int retries = 0;
   while (absl::IsUnavailable(stored)) {
@@ -81,12 +81,12 @@ absl::Status store_outcome(const std::string& id, const JobOutcome& outcome,
     }
     const absl::Time until = absl::Now() + pause;
     while (absl::Now() < until) {
-      if (entry.cancel && !entry.cancel_by_user) return stored;  // shutting down
+      if (entry.cancel && !entry.cancel_by_user) return stored;  // shutting down, lease lost
       absl::SleepFor(std::min(until - absl::Now(), absl::Milliseconds(50)));
     }
     pause = std::min(2 * pause, kOutcomeRetryMaxPause);
     ++retries;
-    stored = store.finish(id, outcome);
+    stored = store.finish(id, entry.lease, outcome);
   }
   if (retries > 0 && absl::IsFailedPrecondition(stored)) {
     absl::StatusOr<JobRecord> now = store.get(id);
@@ -99,10 +99,11 @@ absl::Status store_outcome(const std::string& id, const JobOutcome& outcome,
 }  // namespace
 
 void run_job(ClaimedJob claimed, const JobRunnerContext& context) {
+  const RunLease lease = claimed.lease();
   JobRecord record = std::move(claimed.job);
   const std::string id = record.id;
   const auto log = job_logger(id);
-  const std::shared_ptr<RunningJobs::Entry> entry = context.running->add(id);
+  const std::shared_ptr<RunningJobs::Entry> entry = context.running->add(id, lease);
   // A CancelJob between the claim and add() reached only the store: pick it up now.
   if (absl::StatusOr<JobRecord> fresh = context.store->get(id);
       fresh.ok() && fresh->cancel_requested) {
@@ -124,9 +125,8 @@ void run_job(ClaimedJob claimed, const JobRunnerContext& context) {
     options.threads = context.threads_per_job;
     options.cancel = &entry->cancel;
     options.keep_elements = true;  // stored for RenderMap
-    // The first progress reaches the store after one interval: a short job stores only its
-    // outcome (with its final progress).
-    absl::Time last_store_write = start;
+    // The store gets the latest progress with each heartbeat (lease_keeper.h): a short job
+    // stores only its outcome (with its final progress).
     int round = 0;
     options.on_progress = [&](const luxbound::Progress& p) {
       const absl::Time now = absl::Now();
@@ -150,14 +150,6 @@ void run_job(ClaimedJob claimed, const JobRunnerContext& context) {
       record.progress = progress;
       record.cancel_requested = entry->cancel_by_user;
       context.events->publish(id, to_job(record));
-      if (now - last_store_write >= kProgressStoreInterval) {
-        last_store_write = now;
-        if (absl::Status s = context.store->update_progress(id, progress); !s.ok()) {
-          // An unwritable store (a full disk) is logged once, by the store's monitor.
-          log->log(absl::IsUnavailable(s) ? spdlog::level::debug : spdlog::level::warn,
-                   "progress not stored: {}", s.ToString());
-        }
-      }
       log->debug("round {}: {} elements, {} links, widest range {:.4g} lx, {:.0f}% met",
                  progress.round(), p.elements, p.links, p.widest_range_lux, 100 * p.fraction_met);
     };
@@ -167,8 +159,11 @@ void run_job(ClaimedJob claimed, const JobRunnerContext& context) {
   const absl::Time end = absl::Now();
   const double seconds = absl::ToDoubleSeconds(end - start);
   absl::Status stored;
-  if (absl::IsCancelled(result.status()) && !entry->cancel_by_user) {
-    stored = context.store->requeue(id);
+  if (entry->lease_lost) {
+    log->warn("run ended after {:.3f} s without its lease: outcome dropped (the job runs again)",
+              seconds);
+  } else if (absl::IsCancelled(result.status()) && !entry->cancel_by_user) {
+    stored = context.store->requeue(id, entry->lease);
     log->info("stopped for the shutdown after {:.3f} s; re-queued", seconds);
   } else {
     JobOutcome outcome;
@@ -193,8 +188,8 @@ void run_job(ClaimedJob claimed, const JobRunnerContext& context) {
   }
   if (!stored.ok()) {
     log->error(
-        "outcome not stored ({}); the job stays RUNNING in the store until a restart "
-        "re-queues it",
+        "outcome not stored ({}); the job stays RUNNING in the store until its lease expires "
+        "and a server re-queues it",
         stored.ToString());
   }
   if (absl::StatusOr<JobRecord> after = context.store->get(id); after.ok()) {

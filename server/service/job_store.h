@@ -1,7 +1,13 @@
-// The durable record of every job: the interface the service runs on, so that a PostgreSQL
-// store (for several replicas, claiming with FOR UPDATE SKIP LOCKED) can replace the embedded
-// SQLite one. Every method is atomic and durable when it returns OK; the store is the source
-// of truth for job states. Implementations are thread-safe.
+// The durable record of every job: the interface the service runs on, implemented by the
+// embedded SQLite store and by the PostgreSQL store that several replicas share. Every method
+// is atomic and durable when it returns OK; the store is the source of truth for job states.
+// Implementations are thread-safe.
+//
+// Leases: a claim leases the job to one run (replica id + attempt) until an expiry that the
+// run's heartbeats push forward. Only that run may renew it, store the outcome or give the job
+// back; a job whose lease expired (its replica died or lost the store) is re-queued by any
+// replica (requeue_expired). Times are the callers' clocks: replicas' clocks must agree to
+// well within a lease.
 #pragma once
 
 #include <cstdint>
@@ -34,8 +40,22 @@ struct JobRecord {
   absl::Time create_time = absl::UnixEpoch();
   std::optional<absl::Time> start_time, end_time;
   int attempts = 0;        // runs started
-  int crash_requeues = 0;  // re-queued at start-up after the server died while it ran
+  int crash_requeues = 0;  // re-queued after the lease of a run expired (its server died)
   bool cancel_requested = false;
+  std::string lease_replica;               // RUNNING: the replica running it
+  std::optional<absl::Time> lease_expiry;  // RUNNING: re-queued by any replica after this
+};
+
+// One run of a job: the replica that claimed it and the attempt number of that claim.
+struct RunLease {
+  std::string replica;
+  int attempt = 0;
+};
+
+// What a heartbeat learned.
+struct LeaseRenewal {
+  bool held = false;              // false: the run lost its lease (re-queued, or ended)
+  bool cancel_requested = false;  // CancelJob asked to stop it (on any replica)
 };
 
 // The submitted scene and targets, serialized luxbound.v1.Scene and luxbound.v1.Targets.
@@ -67,8 +87,9 @@ struct CreatedJob {
 };
 
 struct ClaimedJob {
-  JobRecord job;  // now RUNNING, attempts counted, start_time set
+  JobRecord job;  // now RUNNING, attempts counted, start_time and the lease set
   JobInput input;
+  RunLease lease() const { return {job.lease_replica, job.attempts}; }
 };
 
 struct ListQuery {
@@ -94,7 +115,7 @@ struct JobOutcome {
   std::string solution;  // last, so that existing aggregate initialisers stay valid
 };
 
-// What start-up recovery did with the jobs found RUNNING.
+// What requeue_expired did with the jobs whose lease had expired.
 struct Recovery {
   std::vector<std::string> requeued, cancelled, failed;  // job ids
 };
@@ -120,19 +141,27 @@ class JobStore {
 
   virtual absl::StatusOr<JobPage> list(const ListQuery& query) = 0;
 
-  // Moves the oldest QUEUED job to RUNNING (start_time = now, attempts + 1) and returns it
-  // with its input; nullopt when none is queued.
-  virtual absl::StatusOr<std::optional<ClaimedJob>> claim_next(absl::Time now) = 0;
+  // Moves the oldest QUEUED job to RUNNING (start_time = now, attempts + 1), leased to
+  // `replica` until `lease_expiry`, and returns it with its input; nullopt when none is queued.
+  virtual absl::StatusOr<std::optional<ClaimedJob>> claim_next(absl::Time now,
+                                                               std::string_view replica,
+                                                               absl::Time lease_expiry) = 0;
 
-  // Replaces the stored progress of a RUNNING job (no effect in any other state).
-  virtual absl::Status update_progress(std::string_view id,
-                                       const luxbound::v1::JobProgress& progress) = 0;
+  // The heartbeat of a run: while `run` holds the lease, moves its expiry to `lease_expiry`
+  // and stores `progress` (if any). Says whether the lease is still held and whether a cancel
+  // was requested; changes nothing when it is not held.
+  virtual absl::StatusOr<LeaseRenewal> renew_lease(
+      std::string_view id, const RunLease& run, absl::Time lease_expiry,
+      const std::optional<luxbound::v1::JobProgress>& progress) = 0;
 
-  // Ends a RUNNING job. FAILED_PRECONDITION if it is not RUNNING.
-  virtual absl::Status finish(std::string_view id, const JobOutcome& outcome) = 0;
+  // Ends the run `run` of a RUNNING job. FAILED_PRECONDITION if the job is not RUNNING under
+  // that lease (it expired and the job was re-queued, or it ended).
+  virtual absl::Status finish(std::string_view id, const RunLease& run,
+                              const JobOutcome& outcome) = 0;
 
-  // Puts a RUNNING job back to QUEUED (its run was stopped for a shutdown).
-  virtual absl::Status requeue(std::string_view id) = 0;
+  // Puts a job RUNNING under `run` back to QUEUED (its run was stopped for a shutdown; not a
+  // crash). FAILED_PRECONDITION if it is not RUNNING under that lease.
+  virtual absl::Status requeue(std::string_view id, const RunLease& run) = 0;
 
   // CancelJob: a QUEUED job becomes CANCELLED (end_time = now); a RUNNING one gets
   // cancel_requested; a CANCELLED one is left as it is; SUCCEEDED or FAILED is
@@ -145,10 +174,11 @@ class JobStore {
   // Deletes every terminal job that ended before `cutoff`; returns how many.
   virtual absl::StatusOr<int64_t> remove_finished_before(absl::Time cutoff) = 0;
 
-  // Start-up recovery, before any worker runs: every RUNNING job (its server died) becomes
-  // CANCELLED if cancel_requested, FAILED (ABORTED) if it was already re-queued
-  // `max_crash_requeues` times, and QUEUED otherwise.
-  virtual absl::StatusOr<Recovery> recover_running(absl::Time now, int max_crash_requeues) = 0;
+  // Every RUNNING job whose lease expired before `now` (its replica died, hung or lost the
+  // store) becomes CANCELLED if cancel_requested, FAILED (ABORTED) if it was already re-queued
+  // this way `max_crash_requeues` times, and QUEUED otherwise (crash_requeues + 1). Any
+  // replica may call it at any time; concurrent calls handle each job once.
+  virtual absl::StatusOr<Recovery> requeue_expired(absl::Time now, int max_crash_requeues) = 0;
 
   // A small durable write that changes nothing visible: whether the store can write now
   // (UNAVAILABLE when it cannot, e.g. the disk is full).

@@ -108,6 +108,7 @@ LightingAnalysisService::LightingAnalysisService(const ServiceContext& context,
       running_(context.running),
       write_monitor_(context.write_monitor),
       max_message_bytes_(context.max_message_bytes),
+      remote_watch_refresh_(context.remote_watch_refresh),
       on_queued_(std::move(on_queued)) {}
 
 absl::StatusOr<JobRecord> LightingAnalysisService::caller_job(const grpc::ServerContext& context,
@@ -328,8 +329,11 @@ grpc::Status LightingAnalysisService::WatchJob(
             "the server is shutting down; the job stays in the store; watch it again after the "
             "restart"));
       case JobEvents::Subscription::Wait::kTimeout: {
-        // Normally every change is broadcast; the store catches anything that was not.
-        if (absl::Now() - last_store_read < kWatchStoreRefresh) continue;
+        // Normally every change is broadcast; the store catches anything that was not. A job
+        // running on another replica is followed through the store, at its heartbeats' pace.
+        const absl::Duration refresh =
+            running_->contains(id) ? kWatchStoreRefresh : remote_watch_refresh_;
+        if (absl::Now() - last_store_read < refresh) continue;
         last_store_read = absl::Now();
         absl::StatusOr<JobRecord> fresh = store_->get(id);
         if (!fresh.ok()) return to_grpc_status(fresh.status());

@@ -29,6 +29,8 @@ struct ServiceContext {
   TenantQuotas quotas;
   const StoreWriteMonitor* write_monitor = nullptr;
   int64_t max_message_bytes = kDefaultMaxMessageBytes;  // GetResult answers at most this
+  // WatchJob re-reads the store this often for a job running on another replica.
+  absl::Duration remote_watch_refresh = absl::Seconds(1);
 };
 
 class LightingAnalysisService final : public luxbound::v1::LightingAnalysis::Service {
@@ -82,6 +84,7 @@ class LightingAnalysisService final : public luxbound::v1::LightingAnalysis::Ser
   RunningJobs* running_;
   const StoreWriteMonitor* write_monitor_;
   int64_t max_message_bytes_;
+  absl::Duration remote_watch_refresh_;
   std::function<void()> on_queued_;
   std::atomic<bool> draining_{false};
 };

@@ -5,17 +5,22 @@
 #include <grpcpp/impl/server_builder_option.h>
 #include <grpcpp/security/server_credentials.h>
 #include <grpcpp/server_builder.h>
+#include <unistd.h>
 
 #include <climits>
+#include <cstdio>
 #include <utility>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "server/service/bearer_auth.h"
+#include "server/service/database_url.h"
 #include "server/service/job_id.h"
 #include "server/service/logging.h"
+#include "server/service/postgres_job_store.h"
 #include "server/service/server_credentials.h"
 #include "server/service/service_limits.h"
+#include "server/service/sqlite_job_store.h"
 #include "server/service/undecodable_request.h"
 #include "spdlog/spdlog.h"
 
@@ -67,24 +72,39 @@ absl::Status check(const ServerOptions& options) {
   if (options.retention < absl::ZeroDuration() || options.shutdown_grace < absl::ZeroDuration()) {
     return absl::InvalidArgumentError("retention and shutdown grace must be >= 0");
   }
+  if (options.lease < kMinLease || options.lease > kMaxLease) {
+    return absl::InvalidArgumentError(absl::StrCat("lease must be in [",
+                                                   absl::FormatDuration(kMinLease), ", ",
+                                                   absl::FormatDuration(kMaxLease), "]"));
+  }
+  if (options.replica_id.size() > 128) {
+    return absl::InvalidArgumentError("replica id must be at most 128 bytes");
+  }
+  if (options.store != "sqlite") {
+    if (absl::Status s = check_database_url(options.store); !s.ok()) return s;
+  }
   return check_quotas(options.quotas);
 }
 
-void log_recovery(const Recovery& recovery) {
-  for (const std::string& id : recovery.requeued) {
-    job_logger(id)->warn("was RUNNING when the previous server stopped: re-queued");
+absl::StatusOr<std::unique_ptr<JobStore>> open_store(const ServerOptions& options) {
+  if (options.store == "sqlite") {
+    absl::StatusOr<std::unique_ptr<SqliteJobStore>> store = SqliteJobStore::open(options.data_dir);
+    if (!store.ok()) return store.status();
+    return std::unique_ptr<JobStore>(*std::move(store));
   }
-  for (const std::string& id : recovery.cancelled) {
-    job_logger(id)->warn(
-        "was RUNNING with a cancel request when the previous server stopped: "
-        "cancelled");
+  absl::StatusOr<std::unique_ptr<PostgresJobStore>> store = PostgresJobStore::open(options.store);
+  if (!store.ok()) {
+    return absl::Status(store.status().code(), absl::StrCat(describe_database_url(options.store),
+                                                            ": ", store.status().message()));
   }
-  for (const std::string& id : recovery.failed) {
-    job_logger(id)->error(
-        "was RUNNING each of the last {} times a server stopped: failed "
-        "(ABORTED) rather than re-queued again",
-        kMaxCrashRequeues + 1);
-  }
+  return std::unique_ptr<JobStore>(*std::move(store));
+}
+
+// The host name and 8 random hex digits: unique per process, readable in the store.
+std::string default_replica_id() {
+  char host[256] = {};
+  if (gethostname(host, sizeof host - 1) != 0 || host[0] == 0) std::snprintf(host, 8, "replica");
+  return absl::StrCat(host, "-", new_job_id().substr(0, 8));
 }
 
 }  // namespace
@@ -119,25 +139,30 @@ absl::StatusOr<std::unique_ptr<LuxboundServer>> LuxboundServer::start(
   absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> credentials =
       server_credentials(options, *host, processor);
   if (!credentials.ok()) return credentials.status();
-  absl::StatusOr<std::unique_ptr<SqliteJobStore>> store = SqliteJobStore::open(options.data_dir);
+  absl::StatusOr<std::unique_ptr<JobStore>> store = open_store(options);
   if (!store.ok()) return store.status();
   server->store_ = *std::move(store);
-  // Before any worker claims: jobs left RUNNING belong to no one now.
+  server->lease_ = {options.replica_id.empty() ? default_replica_id() : options.replica_id,
+                    options.lease};
+  // Before any worker claims: jobs whose server died (with SQLite: every job left RUNNING,
+  // since the file's lock proves their server gone).
   absl::StatusOr<Recovery> recovery =
-      server->store_->recover_running(absl::Now(), kMaxCrashRequeues);
+      server->store_->requeue_expired(absl::Now(), kMaxCrashRequeues);
   if (!recovery.ok()) return recovery.status();
-  log_recovery(*recovery);
+  log_requeued(*recovery);
 
   server->monitor_ = std::make_unique<StoreWriteMonitor>(server->store_.get(), kStoreProbeInterval);
   server->service_ = std::make_unique<LightingAnalysisService>(
       ServiceContext{server->monitor_.get(), &server->events_, &server->running_,
                      server->tokens_.get(), options.quotas, server->monitor_.get(),
-                     options.max_message_bytes},
+                     options.max_message_bytes, server->lease_.heartbeat()},
       [self] { self->pool_->notify(); });
-  server->pool_ =
-      std::make_unique<WorkerPool>(JobRunnerContext{server->monitor_.get(), &server->events_,
-                                                    &server->running_, options.threads_per_job},
-                                   options.workers);
+  server->pool_ = std::make_unique<WorkerPool>(
+      JobRunnerContext{server->monitor_.get(), &server->events_, &server->running_,
+                       options.threads_per_job, server->lease_},
+      options.workers);
+  server->lease_keeper_ = std::make_unique<LeaseKeeper>(
+      server->monitor_.get(), &server->running_, server->lease_, [self] { self->pool_->notify(); });
   server->sweeper_ = std::make_unique<RetentionSweeper>(server->monitor_.get(), options.retention);
 
   grpc::EnableDefaultHealthCheckService(true);
@@ -180,9 +205,14 @@ absl::StatusOr<std::unique_ptr<LuxboundServer>> LuxboundServer::start(
           ? std::string("single-tenant: no authentication (no --tokens)")
           : absl::StrCat("bearer tokens from ", options.tokens_file, " (", server->tokens_->size(),
                          " token(s)), a tenant per token");
-  spdlog::info("serving on {} ({}; {}; data {}, {} worker(s) x {} thread(s), reflection {})",
-               server->address_, transport_name(options), auth, options.data_dir, options.workers,
-               options.threads_per_job, options.reflection ? "on" : "off");
+  const std::string store_name = options.store == "sqlite" ? absl::StrCat("data ", options.data_dir)
+                                                           : describe_database_url(options.store);
+  spdlog::info(
+      "serving on {} ({}; {}; {}; replica {}, lease {}; {} worker(s) x {} thread(s), "
+      "reflection {})",
+      server->address_, transport_name(options), auth, store_name, server->lease_.replica,
+      absl::FormatDuration(options.lease), options.workers, options.threads_per_job,
+      options.reflection ? "on" : "off");
   return server;
 }
 
@@ -207,6 +237,7 @@ void LuxboundServer::shutdown() {
       health->SetServingStatus(false);
     }
     pool_->drain(absl::Now() + options_.shutdown_grace);
+    lease_keeper_->stop();  // after the drain: the running jobs needed their heartbeats
     sweeper_->stop();
     if (token_watcher_ != nullptr) token_watcher_->stop();
     events_.close();

@@ -12,11 +12,12 @@
 
 #include "absl/status/statusor.h"
 #include "server/service/job_events.h"
+#include "server/service/job_store.h"
+#include "server/service/lease_keeper.h"
 #include "server/service/lighting_analysis_service.h"
 #include "server/service/retention_sweeper.h"
 #include "server/service/running_jobs.h"
 #include "server/service/server_options.h"
-#include "server/service/sqlite_job_store.h"
 #include "server/service/store_write_monitor.h"
 #include "server/service/tenant_tokens.h"
 #include "server/service/token_file_watcher.h"
@@ -26,7 +27,8 @@ namespace luxbound::service {
 
 class LuxboundServer {
  public:
-  // Opens the store, re-queues the jobs a previous server left RUNNING, starts the workers
+  // Opens the store, re-queues the jobs whose lease expired (with SQLite: every job a previous
+  // server left RUNNING), starts the workers and the lease heartbeats
   // and starts serving (health: SERVING; NOT_SERVING while the store cannot write). Errors: the
   // store's (e.g. FAILED_PRECONDITION for a data directory in use), INVALID_ARGUMENT for bad
   // options, UNAVAILABLE if the address cannot be bound.
@@ -52,7 +54,8 @@ class LuxboundServer {
   ServerOptions options_;
   std::string address_;
   int port_ = 0;
-  std::unique_ptr<SqliteJobStore> store_;
+  std::unique_ptr<JobStore> store_;
+  LeaseTerms lease_;
   std::unique_ptr<StoreWriteMonitor> monitor_;  // what everything but recovery uses
   std::mutex health_mu_;                  // orders the store's health changes before the drain's
   bool draining_ = false;                 // guarded by health_mu_
@@ -62,6 +65,7 @@ class LuxboundServer {
   RunningJobs running_;
   std::unique_ptr<LightingAnalysisService> service_;
   std::unique_ptr<WorkerPool> pool_;
+  std::unique_ptr<LeaseKeeper> lease_keeper_;
   std::unique_ptr<RetentionSweeper> sweeper_;
   std::unique_ptr<grpc::Server> server_;
   std::once_flag shutdown_once_;

@@ -57,6 +57,11 @@ CREATE TABLE luxbound_job_data (
   solution bytea
 );
 )sql",
+      // 2: the lease of a RUNNING job (the replica running it and until when).
+      R"sql(
+ALTER TABLE luxbound_jobs ADD COLUMN lease_replica text, ADD COLUMN lease_expiry_us bigint;
+CREATE INDEX luxbound_jobs_by_lease ON luxbound_jobs (lease_expiry_us) WHERE state = 'RUNNING';
+)sql",
   };
   return steps;
 }
@@ -64,7 +69,7 @@ CREATE TABLE luxbound_job_data (
 constexpr const char* kColumns =
     "seq, id, state, request_id, fingerprint, scene_name, targets_summary, progress, "
     "error_code, error_message, create_us, start_us, end_us, attempts, crash_requeues, "
-    "cancel_requested, tenant";
+    "cancel_requested, tenant, lease_replica, lease_expiry_us";
 
 constexpr const char* kTerminalStates = "('SUCCEEDED', 'FAILED', 'CANCELLED')";
 
@@ -110,12 +115,24 @@ absl::StatusOr<JobRecord> read_record(const pqxx::row& row) {
   r.crash_requeues = row[14].as<int>();
   r.cancel_requested = row[15].as<bool>();
   r.tenant = row[16].c_str();
+  if (!row[17].is_null()) r.lease_replica = row[17].c_str();
+  r.lease_expiry = optional_time(row[18]);
   return r;
 }
 
 absl::Status wrong_state(std::string_view id, JobState state, std::string_view needed) {
   return absl::FailedPreconditionError(
       absl::StrCat(job_name(id), " is ", state_text(state), "; ", std::string(needed)));
+}
+
+// Why `run` may not change `job` (its lease expired and the job moved on).
+absl::Status lease_lost(const JobRecord& job, const RunLease& run) {
+  if (job.state != Job::RUNNING) {
+    return wrong_state(job.id, job.state, "only its RUNNING run can end it");
+  }
+  return absl::FailedPreconditionError(absl::StrCat(
+      job_name(job.id), " is RUNNING as attempt ", job.attempts, " on ", job.lease_replica,
+      ", not as attempt ", run.attempt, " on ", run.replica, " (that run's lease expired)"));
 }
 
 absl::StatusOr<JobRecord> get_in(pqxx::work& w, const std::string& id) {
@@ -135,11 +152,11 @@ absl::Status too_large(std::string_view what, size_t size, int64_t limit) {
 absl::Status admit(pqxx::work& w, const std::string& tenant, const Admission& admission,
                    int64_t new_bytes) {
   if (admission.max_active_jobs > 0) {
-    const int64_t active =
-        w.exec_params1("SELECT COUNT(*) FROM luxbound_jobs WHERE tenant = $1 AND state IN "
-                       "('QUEUED', 'RUNNING')",
-                       tenant)[0]
-            .as<int64_t>();
+    const int64_t active = w.exec_params1(
+                                "SELECT COUNT(*) FROM luxbound_jobs WHERE tenant = $1 AND state IN "
+                                "('QUEUED', 'RUNNING')",
+                                tenant)[0]
+                               .as<int64_t>();
     if (active >= admission.max_active_jobs) {
       return absl::ResourceExhaustedError(absl::StrCat(
           "quota tenant-max-active-jobs = ", admission.max_active_jobs, " reached: ", active,
@@ -175,8 +192,8 @@ absl::Status migrate(pqxx::connection& c) {
   }
   const int latest = static_cast<int>(migrations().size());
   if (version > latest) {
-    return absl::FailedPreconditionError(absl::StrCat(
-        "job store schema version ", version, " is newer than this server's ", latest));
+    return absl::FailedPreconditionError(absl::StrCat("job store schema version ", version,
+                                                      " is newer than this server's ", latest));
   }
   for (int step = version; step < latest; ++step) w.exec(migrations()[step]);
   w.exec_params("UPDATE luxbound_schema SET version = $1", latest);
@@ -213,7 +230,8 @@ absl::Status PostgresJobStore::failure_locked(const std::exception& e) {
   if (dynamic_cast<const pqxx::broken_connection*>(&e) != nullptr ||
       (connection_ != nullptr && !connection_->is_open())) {
     connection_.reset();
-    return absl::UnavailableError(absl::StrCat("job store: PostgreSQL connection lost: ", e.what()));
+    return absl::UnavailableError(
+        absl::StrCat("job store: PostgreSQL connection lost: ", e.what()));
   }
   if (dynamic_cast<const pqxx::in_doubt_error*>(&e) != nullptr) {
     connection_.reset();
@@ -247,10 +265,10 @@ absl::StatusOr<CreatedJob> PostgresJobStore::create(const NewJob& job) {
     // lookup and the insert decide together.
     w.exec_params("SELECT pg_advisory_xact_lock(hashtextextended($1, 0))", job.tenant);
     if (!job.request_id.empty()) {
-      const pqxx::result found = w.exec_params(
-          absl::StrCat("SELECT ", kColumns,
-                       " FROM luxbound_jobs WHERE tenant = $1 AND request_id = $2"),
-          job.tenant, job.request_id);
+      const pqxx::result found =
+          w.exec_params(absl::StrCat("SELECT ", kColumns,
+                                     " FROM luxbound_jobs WHERE tenant = $1 AND request_id = $2"),
+                        job.tenant, job.request_id);
       if (!found.empty()) {
         absl::StatusOr<JobRecord> earlier = read_record(found[0]);
         if (!earlier.ok()) return earlier.status();
@@ -370,12 +388,12 @@ absl::StatusOr<JobPage> PostgresJobStore::list(const ListQuery& query) {
   std::lock_guard lock(mu_);
   try {
     pqxx::work w(connection_locked());
-    const pqxx::result r = w.exec_params(
-        absl::StrCat("SELECT ", kColumns,
-                     " FROM luxbound_jobs WHERE seq > $1 AND tenant = $3 "
-                     "AND (cardinality($4::text[]) = 0 OR state = ANY ($4::text[])) "
-                     "ORDER BY seq LIMIT $2"),
-        query.after_position, int64_t{query.limit} + 1, query.tenant, state_array);
+    const pqxx::result r =
+        w.exec_params(absl::StrCat("SELECT ", kColumns,
+                                   " FROM luxbound_jobs WHERE seq > $1 AND tenant = $3 "
+                                   "AND (cardinality($4::text[]) = 0 OR state = ANY ($4::text[])) "
+                                   "ORDER BY seq LIMIT $2"),
+                      query.after_position, int64_t{query.limit} + 1, query.tenant, state_array);
     JobPage page;
     for (const pqxx::row& row : r) {
       if (static_cast<int>(page.jobs.size()) == query.limit) {
@@ -392,7 +410,9 @@ absl::StatusOr<JobPage> PostgresJobStore::list(const ListQuery& query) {
   }
 }
 
-absl::StatusOr<std::optional<ClaimedJob>> PostgresJobStore::claim_next(absl::Time now) {
+absl::StatusOr<std::optional<ClaimedJob>> PostgresJobStore::claim_next(absl::Time now,
+                                                                       std::string_view replica,
+                                                                       absl::Time lease_expiry) {
   std::lock_guard lock(mu_);
   try {
     pqxx::work w(connection_locked());
@@ -401,17 +421,18 @@ absl::StatusOr<std::optional<ClaimedJob>> PostgresJobStore::claim_next(absl::Tim
         absl::StrCat("WITH next AS (SELECT seq FROM luxbound_jobs WHERE state = 'QUEUED' "
                      "ORDER BY seq LIMIT 1 FOR UPDATE SKIP LOCKED) "
                      "UPDATE luxbound_jobs j SET state = 'RUNNING', start_us = $1, "
-                     "attempts = attempts + 1 FROM next WHERE j.seq = next.seq RETURNING ",
+                     "attempts = attempts + 1, lease_replica = $2, lease_expiry_us = $3 "
+                     "FROM next WHERE j.seq = next.seq RETURNING ",
                      "j.seq, j.id, j.state, j.request_id, j.fingerprint, j.scene_name, "
                      "j.targets_summary, j.progress, j.error_code, j.error_message, j.create_us, "
                      "j.start_us, j.end_us, j.attempts, j.crash_requeues, j.cancel_requested, "
-                     "j.tenant"),
-        absl::ToUnixMicros(now));
+                     "j.tenant, j.lease_replica, j.lease_expiry_us"),
+        absl::ToUnixMicros(now), std::string(replica), absl::ToUnixMicros(lease_expiry));
     if (r.empty()) return std::nullopt;
     absl::StatusOr<JobRecord> job = read_record(r[0]);
     if (!job.ok()) return job.status();
-    const pqxx::result data = w.exec_params(
-        "SELECT scene, targets FROM luxbound_job_data WHERE seq = $1", job->position);
+    const pqxx::result data =
+        w.exec_params("SELECT scene, targets FROM luxbound_job_data WHERE seq = $1", job->position);
     if (data.empty()) {
       return absl::InternalError(absl::StrCat("job store: ", job_name(job->id), " has no input"));
     }
@@ -423,21 +444,30 @@ absl::StatusOr<std::optional<ClaimedJob>> PostgresJobStore::claim_next(absl::Tim
   }
 }
 
-absl::Status PostgresJobStore::update_progress(std::string_view id,
-                                               const luxbound::v1::JobProgress& progress) {
+absl::StatusOr<LeaseRenewal> PostgresJobStore::renew_lease(
+    std::string_view id, const RunLease& run, absl::Time lease_expiry,
+    const std::optional<luxbound::v1::JobProgress>& progress) {
   std::lock_guard lock(mu_);
   try {
     pqxx::work w(connection_locked());
-    w.exec_params("UPDATE luxbound_jobs SET progress = $1 WHERE id = $2 AND state = 'RUNNING'",
-                  bytes(progress.SerializeAsString()), std::string(id));
+    const pqxx::result r = w.exec_params(
+        "UPDATE luxbound_jobs SET lease_expiry_us = $1, "
+        "progress = CASE WHEN $2 THEN $3 ELSE progress END "
+        "WHERE id = $4 AND state = 'RUNNING' AND lease_replica = $5 AND attempts = $6 "
+        "RETURNING cancel_requested",
+        absl::ToUnixMicros(lease_expiry), progress.has_value(),
+        bytes(progress ? progress->SerializeAsString() : std::string()), std::string(id),
+        run.replica, run.attempt);
     w.commit();
-    return absl::OkStatus();
+    if (r.empty()) return LeaseRenewal{};
+    return LeaseRenewal{true, r[0][0].as<bool>()};
   } catch (const std::exception& e) {
     return failure_locked(e);
   }
 }
 
-absl::Status PostgresJobStore::finish(std::string_view id, const JobOutcome& given) {
+absl::Status PostgresJobStore::finish(std::string_view id, const RunLease& run,
+                                      const JobOutcome& given) {
   if (!is_terminal(given.state)) {
     return absl::InvalidArgumentError("job store: finish needs a terminal state");
   }
@@ -448,8 +478,7 @@ absl::Status PostgresJobStore::finish(std::string_view id, const JobOutcome& giv
     if (static_cast<int64_t>(given.result.size()) > limit) {
       fits = too_large("the result", given.result.size(), limit);
     } else if (static_cast<int64_t>(given.solution.size()) > limit) {
-      fits = too_large("the stored solution (the elements for maps)", given.solution.size(),
-                       limit);
+      fits = too_large("the stored solution (the elements for maps)", given.solution.size(), limit);
     }
   }
   const JobOutcome refused{Job::FAILED, "", fits, given.progress, given.end_time, ""};
@@ -461,19 +490,22 @@ absl::Status PostgresJobStore::finish(std::string_view id, const JobOutcome& giv
     pqxx::work w(connection_locked());
     const pqxx::result r = w.exec_params(
         "UPDATE luxbound_jobs SET state = $1, progress = CASE WHEN $2 THEN $3 ELSE progress END, "
-        "error_code = $4, error_message = $5, end_us = $6, stored_bytes = stored_bytes + $8 "
-        "WHERE id = $7 AND state = 'RUNNING' RETURNING seq",
+        "error_code = $4, error_message = $5, end_us = $6, stored_bytes = stored_bytes + $8, "
+        "lease_replica = NULL, lease_expiry_us = NULL "
+        "WHERE id = $7 AND state = 'RUNNING' AND lease_replica = $9 AND attempts = $10 "
+        "RETURNING seq",
         state_text(outcome.state), outcome.progress.has_value(),
         bytes(outcome.progress ? outcome.progress->SerializeAsString() : std::string()),
         failed ? static_cast<int>(outcome.error.code()) : 0,
         failed ? std::string(outcome.error.message()) : std::string(),
         absl::ToUnixMicros(outcome.end_time), std::string(id),
         succeeded ? static_cast<int64_t>(outcome.result.size() + outcome.solution.size())
-                  : int64_t{0});
+                  : int64_t{0},
+        run.replica, run.attempt);
     if (r.empty()) {
       absl::StatusOr<JobRecord> job = get_in(w, std::string(id));
       if (!job.ok()) return job.status();
-      return wrong_state(id, job->state, "only a RUNNING job can finish");
+      return lease_lost(*job, run);
     }
     if (succeeded) {
       w.exec_params("UPDATE luxbound_job_data SET result = $1, solution = $2 WHERE seq = $3",
@@ -486,18 +518,19 @@ absl::Status PostgresJobStore::finish(std::string_view id, const JobOutcome& giv
   }
 }
 
-absl::Status PostgresJobStore::requeue(std::string_view id) {
+absl::Status PostgresJobStore::requeue(std::string_view id, const RunLease& run) {
   std::lock_guard lock(mu_);
   try {
     pqxx::work w(connection_locked());
     const pqxx::result r = w.exec_params(
-        "UPDATE luxbound_jobs SET state = 'QUEUED' WHERE id = $1 AND state = 'RUNNING' "
+        "UPDATE luxbound_jobs SET state = 'QUEUED', lease_replica = NULL, lease_expiry_us = NULL "
+        "WHERE id = $1 AND state = 'RUNNING' AND lease_replica = $2 AND attempts = $3 "
         "RETURNING seq",
-        std::string(id));
+        std::string(id), run.replica, run.attempt);
     if (r.empty()) {
       absl::StatusOr<JobRecord> job = get_in(w, std::string(id));
       if (!job.ok()) return job.status();
-      return wrong_state(id, job->state, "expected RUNNING");
+      return lease_lost(*job, run);
     }
     w.commit();
     return absl::OkStatus();
@@ -544,8 +577,8 @@ absl::Status PostgresJobStore::remove(std::string_view id) {
   std::lock_guard lock(mu_);
   try {
     pqxx::work w(connection_locked());
-    const pqxx::result r = w.exec_params(
-        "SELECT state FROM luxbound_jobs WHERE id = $1 FOR UPDATE", std::string(id));
+    const pqxx::result r =
+        w.exec_params("SELECT state FROM luxbound_jobs WHERE id = $1 FOR UPDATE", std::string(id));
     if (r.empty()) return job_not_found(id);
     JobState state = Job::STATE_UNSPECIFIED;
     Job::State_Parse(r[0][0].c_str(), &state);
@@ -567,10 +600,9 @@ absl::StatusOr<int64_t> PostgresJobStore::remove_finished_before(absl::Time cuto
     if (!w.exec_params1("SELECT pg_try_advisory_xact_lock($1)", kRetentionLock)[0].as<bool>()) {
       return 0;
     }
-    const pqxx::result r = w.exec_params(
-        absl::StrCat("DELETE FROM luxbound_jobs WHERE state IN ", kTerminalStates,
-                     " AND end_us < $1"),
-        absl::ToUnixMicros(cutoff));
+    const pqxx::result r = w.exec_params(absl::StrCat("DELETE FROM luxbound_jobs WHERE state IN ",
+                                                      kTerminalStates, " AND end_us < $1"),
+                                         absl::ToUnixMicros(cutoff));
     w.commit();
     return static_cast<int64_t>(r.affected_rows());
   } catch (const std::exception& e) {
@@ -578,34 +610,39 @@ absl::StatusOr<int64_t> PostgresJobStore::remove_finished_before(absl::Time cuto
   }
 }
 
-absl::StatusOr<Recovery> PostgresJobStore::recover_running(absl::Time now,
-                                                           int max_crash_requeues) {
+absl::StatusOr<Recovery> PostgresJobStore::requeue_expired(absl::Time now, int max_crash_requeues) {
   std::lock_guard lock(mu_);
   try {
     pqxx::work w(connection_locked());
     Recovery recovery;
-    const pqxx::result running = w.exec(
+    // SKIP LOCKED: a job another replica is re-queuing (or renewing) now is left to it; the
+    // updates below re-check nothing, since the rows are locked from here to the commit.
+    const pqxx::result running = w.exec_params(
         "SELECT id, cancel_requested, crash_requeues FROM luxbound_jobs WHERE state = 'RUNNING' "
-        "ORDER BY seq FOR UPDATE SKIP LOCKED");
+        "AND (lease_expiry_us IS NULL OR lease_expiry_us < $1) ORDER BY seq "
+        "FOR UPDATE SKIP LOCKED",
+        absl::ToUnixMicros(now));
     for (const pqxx::row& row : running) {
       const std::string id = row[0].c_str();
       const int crash_requeues = row[2].as<int>();
       if (row[1].as<bool>()) {
-        w.exec_params("UPDATE luxbound_jobs SET state = 'CANCELLED', end_us = $1 WHERE id = $2",
-                      absl::ToUnixMicros(now), id);
+        w.exec_params(
+            "UPDATE luxbound_jobs SET state = 'CANCELLED', end_us = $1, lease_replica = NULL, "
+            "lease_expiry_us = NULL WHERE id = $2",
+            absl::ToUnixMicros(now), id);
         recovery.cancelled.push_back(id);
       } else if (crash_requeues >= max_crash_requeues) {
         w.exec_params(
             "UPDATE luxbound_jobs SET state = 'FAILED', end_us = $1, error_code = $3, "
-            "error_message = $4 WHERE id = $2",
+            "error_message = $4, lease_replica = NULL, lease_expiry_us = NULL WHERE id = $2",
             absl::ToUnixMicros(now), id, static_cast<int>(absl::StatusCode::kAborted),
-            absl::StrCat("the server stopped while this job ran, ", crash_requeues + 1,
-                         " times; it is not re-queued again"));
+            absl::StrCat("the server running this job stopped (its lease expired) ",
+                         crash_requeues + 1, " times; it is not re-queued again"));
         recovery.failed.push_back(id);
       } else {
         w.exec_params(
-            "UPDATE luxbound_jobs SET state = 'QUEUED', crash_requeues = crash_requeues + 1 "
-            "WHERE id = $1",
+            "UPDATE luxbound_jobs SET state = 'QUEUED', crash_requeues = crash_requeues + 1, "
+            "lease_replica = NULL, lease_expiry_us = NULL WHERE id = $1",
             id);
         recovery.requeued.push_back(id);
       }

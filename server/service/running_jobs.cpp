@@ -2,8 +2,9 @@
 
 namespace luxbound::service {
 
-std::shared_ptr<RunningJobs::Entry> RunningJobs::add(std::string_view id) {
+std::shared_ptr<RunningJobs::Entry> RunningJobs::add(std::string_view id, RunLease lease) {
   auto entry = std::make_shared<Entry>();
+  entry->lease = std::move(lease);
   std::lock_guard lock(mu_);
   entry->cancel = stopping_;
   entries_.insert_or_assign(std::string(id), entry);
@@ -40,6 +41,16 @@ std::optional<luxbound::v1::JobProgress> RunningJobs::progress(std::string_view 
   }
   std::lock_guard lock(entry->mu);
   return entry->progress;
+}
+
+bool RunningJobs::contains(std::string_view id) {
+  std::lock_guard lock(mu_);
+  return entries_.find(id) != entries_.end();
+}
+
+std::vector<std::pair<std::string, std::shared_ptr<RunningJobs::Entry>>> RunningJobs::snapshot() {
+  std::lock_guard lock(mu_);
+  return {entries_.begin(), entries_.end()};
 }
 
 }  // namespace luxbound::service

@@ -14,8 +14,17 @@ namespace luxbound::service {
 struct ServerOptions {
   // HOST:PORT to listen on (IPv6 hosts in brackets); port 0 picks a free port.
   std::string listen = "127.0.0.1:50051";
+  // The job store: "sqlite" (jobs.sqlite3 in data_dir, one server) or a postgresql:// URL
+  // without a password (database_url.h), shared by several replicas.
+  std::string store = "sqlite";
   // Holds jobs.sqlite3; created if missing.
   std::string data_dir = "./luxbound-data";
+  // This server among the replicas of one store (in the leases it takes); empty: the host
+  // name and a random suffix, new at every start.
+  std::string replica_id;
+  // How long a claim or a heartbeat holds a job; a job whose lease ran out (its server died)
+  // is re-queued by any replica. Heartbeats come every quarter of it, at most every second.
+  absl::Duration lease = absl::Seconds(15);
   // Job workers (jobs solved at once), >= 1.
   int workers = 1;
   // SolveOptions.threads of every job, >= 1.

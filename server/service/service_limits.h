@@ -27,11 +27,8 @@ inline constexpr size_t kMaxSceneNameBytes = 1024;
 // Log lines quote at most this many bytes of a scene name.
 inline constexpr size_t kMaxLoggedNameBytes = 80;
 
-// Progress reaches the store at most this often per job (watchers get every round).
-inline constexpr absl::Duration kProgressStoreInterval = absl::Milliseconds(500);
-
-// A job found RUNNING at start-up this many times (the server died while it ran each time)
-// fails with ABORTED instead of being re-queued again: it may be what kills the server.
+// A job whose run's lease expired this many times in a row (the server running it died each
+// time) fails with ABORTED instead of being re-queued again: it may be what kills the server.
 inline constexpr int kMaxCrashRequeues = 3;
 
 // An outcome the store could not write (a full disk) is retried after this pause, doubling
@@ -43,11 +40,17 @@ inline constexpr absl::Duration kOutcomeRetryMaxPause = absl::Seconds(5);
 // again (health back to SERVING) even when no outcome is waiting.
 inline constexpr absl::Duration kStoreProbeInterval = absl::Seconds(1);
 
+// --lease-seconds: at least a heartbeat's worth of slack (heartbeats come every quarter of
+// it), at most an hour.
+inline constexpr absl::Duration kMinLease = absl::Milliseconds(500);
+inline constexpr absl::Duration kMaxLease = absl::Hours(1);
+
 // Idle workers look for queued jobs at least this often (besides being woken on submit).
 inline constexpr absl::Duration kWorkerPollInterval = absl::Seconds(1);
 
 // A WatchJob stream checks for a gone client this often, and re-reads the store this often
-// in case a change was not broadcast.
+// in case a change was not broadcast (for a job running on another replica: at the
+// heartbeat's pace, LeaseTerms::heartbeat).
 inline constexpr absl::Duration kWatchWakeInterval = absl::Milliseconds(200);
 inline constexpr absl::Duration kWatchStoreRefresh = absl::Seconds(5);
 

@@ -18,8 +18,9 @@ namespace {
 using luxbound::v1::Job;
 
 // 2 added job_data.solution (the leaf elements for maps); 3 added jobs.tenant (request_id
-// unique per tenant) and jobs.stored_bytes (for the per-tenant storage quota).
-constexpr int kSchemaVersion = 3;
+// unique per tenant) and jobs.stored_bytes (for the per-tenant storage quota); 4 added the
+// lease of a RUNNING job (jobs.lease_replica, jobs.lease_expiry_us).
+constexpr int kSchemaVersion = 4;
 
 // The jobs table under `name` (the migration builds it beside the old one).
 std::string jobs_table(std::string_view name) {
@@ -42,6 +43,8 @@ std::string jobs_table(std::string_view name) {
   crash_requeues INTEGER NOT NULL DEFAULT 0,
   cancel_requested INTEGER NOT NULL DEFAULT 0,
   stored_bytes INTEGER NOT NULL DEFAULT 0,
+  lease_replica TEXT,
+  lease_expiry_us INTEGER,
   UNIQUE (tenant, request_id)
 );
 )sql");
@@ -65,7 +68,7 @@ CREATE TABLE IF NOT EXISTS job_data (
 constexpr const char* kColumns =
     "seq, id, state, request_id, fingerprint, scene_name, targets_summary, progress, "
     "error_code, error_message, create_us, start_us, end_us, attempts, crash_requeues, "
-    "cancel_requested, tenant";
+    "cancel_requested, tenant, lease_replica, lease_expiry_us";
 
 constexpr const char* kTerminalStates = "('SUCCEEDED', 'FAILED', 'CANCELLED')";
 
@@ -105,12 +108,24 @@ absl::StatusOr<JobRecord> read_record(const SqliteStatement& row) {
   r.crash_requeues = static_cast<int>(row.column_int64(14));
   r.cancel_requested = row.column_int64(15) != 0;
   r.tenant = row.column_bytes(16);
+  r.lease_replica = row.column_bytes(17);
+  r.lease_expiry = optional_time(row, 18);
   return r;
 }
 
 absl::Status wrong_state(std::string_view id, JobState state, std::string_view needed) {
   return absl::FailedPreconditionError(
       absl::StrCat(job_name(id), " is ", state_text(state), "; ", std::string(needed)));
+}
+
+// Why `run` may not change `job` (its lease expired and the job moved on).
+absl::Status lease_lost(const JobRecord& job, const RunLease& run) {
+  if (job.state != Job::RUNNING) {
+    return wrong_state(job.id, job.state, "only its RUNNING run can end it");
+  }
+  return absl::FailedPreconditionError(absl::StrCat(
+      job_name(job.id), " is RUNNING as attempt ", job.attempts, " on ", job.lease_replica,
+      ", not as attempt ", run.attempt, " on ", run.replica, " (that run's lease expired)"));
 }
 
 // The one-server guard is the database file's own lock: locking_mode=EXCLUSIVE, taken at
@@ -139,6 +154,21 @@ absl::Status add_solution_column(SqliteDatabase& db) {
   if (!found.ok()) return found.status();
   if (*found) return absl::OkStatus();
   return db.exec("ALTER TABLE job_data ADD COLUMN solution BLOB");
+}
+
+// Version 3 databases have no lease columns.
+absl::Status add_lease_columns(SqliteDatabase& db) {
+  absl::StatusOr<SqliteStatement> columns =
+      db.prepare("SELECT 1 FROM pragma_table_info('jobs') WHERE name = 'lease_replica'");
+  if (!columns.ok()) return columns.status();
+  absl::StatusOr<bool> found = columns->step();
+  if (!found.ok()) return found.status();
+  if (*found) return absl::OkStatus();
+  for (const char* sql : {"ALTER TABLE jobs ADD COLUMN lease_replica TEXT",
+                          "ALTER TABLE jobs ADD COLUMN lease_expiry_us INTEGER"}) {
+    if (absl::Status s = db.exec(sql); !s.ok()) return s;
+  }
+  return absl::OkStatus();
 }
 
 absl::StatusOr<int64_t> single_int(SqliteDatabase& db, std::string_view sql) {
@@ -200,6 +230,7 @@ absl::Status configure(SqliteDatabase& db) {
   if (absl::Status s = db.exec(jobs_table("jobs").c_str()); !s.ok()) return s;
   if (absl::Status s = db.exec(kSchemaRest); !s.ok()) return s;
   if (absl::Status s = add_solution_column(db); !s.ok()) return s;
+  if (absl::Status s = add_lease_columns(db); !s.ok()) return s;
   if (absl::Status s = db.exec("PRAGMA foreign_keys = ON"); !s.ok()) return s;
   if (absl::Status s =
           db.exec(absl::StrCat("PRAGMA application_id = ", kJobStoreApplicationId).c_str());
@@ -266,6 +297,12 @@ absl::StatusOr<std::unique_ptr<SqliteJobStore>> SqliteJobStore::open(
   }
   if (absl::Status s = configure(*db); !s.ok()) return s;
   if (absl::Status s = check_store_columns(*db, path); !s.ok()) return s;
+  // We hold the file's exclusive lock, so whoever held the leases in it is gone: expire them
+  // all, and the first requeue_expired re-queues those jobs at once (no wait for the expiry).
+  if (absl::Status s = db->exec("UPDATE jobs SET lease_expiry_us = NULL WHERE state = 'RUNNING'");
+      !s.ok()) {
+    return s;
+  }
   return std::unique_ptr<SqliteJobStore>(new SqliteJobStore(*std::move(db)));
 }
 
@@ -287,20 +324,6 @@ absl::Status SqliteJobStore::durable_locked(bool full) {
   absl::Status s = db_.exec(full ? "PRAGMA synchronous = FULL" : "PRAGMA synchronous = NORMAL");
   if (s.ok()) full_sync_ = full;
   return s;
-}
-
-absl::Status SqliteJobStore::set_state_locked(std::string_view id, JobState from, JobState to) {
-  absl::StatusOr<SqliteStatement> stmt =
-      db_.prepare("UPDATE jobs SET state = ?1 WHERE id = ?2 AND state = ?3");
-  if (!stmt.ok()) return stmt.status();
-  stmt->bind_text(1, state_text(to));
-  stmt->bind_text(2, id);
-  stmt->bind_text(3, state_text(from));
-  if (absl::Status s = stmt->run(); !s.ok()) return s;
-  if (db_.changes() == 1) return absl::OkStatus();
-  absl::StatusOr<JobRecord> job = get_locked(id);
-  if (!job.ok()) return job.status();
-  return wrong_state(id, job->state, absl::StrCat("expected ", state_text(from)));
 }
 
 absl::Status SqliteJobStore::admit_locked(std::string_view tenant, const Admission& admission,
@@ -499,18 +522,23 @@ absl::StatusOr<JobPage> SqliteJobStore::list(const ListQuery& query) {
   return page;
 }
 
-absl::StatusOr<std::optional<ClaimedJob>> SqliteJobStore::claim_next(absl::Time now) {
+absl::StatusOr<std::optional<ClaimedJob>> SqliteJobStore::claim_next(absl::Time now,
+                                                                     std::string_view replica,
+                                                                     absl::Time lease_expiry) {
   std::lock_guard lock(mu_);
   if (absl::Status s = durable_locked(false); !s.ok()) return s;
   absl::StatusOr<SqliteTransaction> txn = SqliteTransaction::begin(db_);
   if (!txn.ok()) return txn.status();
   absl::StatusOr<SqliteStatement> claim = db_.prepare(
-      absl::StrCat("UPDATE jobs SET state = 'RUNNING', start_us = ?1, attempts = attempts + 1 "
+      absl::StrCat("UPDATE jobs SET state = 'RUNNING', start_us = ?1, attempts = attempts + 1, "
+                   "lease_replica = ?2, lease_expiry_us = ?3 "
                    "WHERE seq = (SELECT seq FROM jobs WHERE state = 'QUEUED' ORDER BY seq LIMIT 1) "
                    "RETURNING ",
                    kColumns));
   if (!claim.ok()) return claim.status();
   claim->bind_int64(1, absl::ToUnixMicros(now));
+  claim->bind_text(2, replica);
+  claim->bind_int64(3, absl::ToUnixMicros(lease_expiry));
   absl::StatusOr<bool> row = claim->step();
   if (!row.ok()) return row.status();
   if (!*row) return std::nullopt;  // the transaction rolls back: nothing changed
@@ -531,19 +559,35 @@ absl::StatusOr<std::optional<ClaimedJob>> SqliteJobStore::claim_next(absl::Time 
   return claimed;
 }
 
-absl::Status SqliteJobStore::update_progress(std::string_view id,
-                                             const luxbound::v1::JobProgress& progress) {
+absl::StatusOr<LeaseRenewal> SqliteJobStore::renew_lease(
+    std::string_view id, const RunLease& run, absl::Time lease_expiry,
+    const std::optional<luxbound::v1::JobProgress>& progress) {
   std::lock_guard lock(mu_);
   if (absl::Status s = durable_locked(false); !s.ok()) return s;
-  absl::StatusOr<SqliteStatement> stmt =
-      db_.prepare("UPDATE jobs SET progress = ?1 WHERE id = ?2 AND state = 'RUNNING'");
+  absl::StatusOr<SqliteStatement> stmt = db_.prepare(
+      "UPDATE jobs SET lease_expiry_us = ?1, progress = COALESCE(?2, progress) "
+      "WHERE id = ?3 AND state = 'RUNNING' AND lease_replica = ?4 AND attempts = ?5 "
+      "RETURNING cancel_requested");
   if (!stmt.ok()) return stmt.status();
-  stmt->bind_blob(1, progress.SerializeAsString());
-  stmt->bind_text(2, id);
-  return stmt->run();
+  stmt->bind_int64(1, absl::ToUnixMicros(lease_expiry));
+  if (progress) {
+    stmt->bind_blob(2, progress->SerializeAsString());
+  } else {
+    stmt->bind_null(2);
+  }
+  stmt->bind_text(3, id);
+  stmt->bind_text(4, run.replica);
+  stmt->bind_int64(5, run.attempt);
+  absl::StatusOr<bool> row = stmt->step();
+  if (!row.ok()) return row.status();
+  if (!*row) return LeaseRenewal{};
+  LeaseRenewal renewal{true, stmt->column_int64(0) != 0};
+  if (absl::Status s = stmt->run(); !s.ok()) return s;
+  return renewal;
 }
 
-absl::Status SqliteJobStore::finish(std::string_view id, const JobOutcome& outcome) {
+absl::Status SqliteJobStore::finish(std::string_view id, const RunLease& run,
+                                    const JobOutcome& outcome) {
   if (!is_terminal(outcome.state)) {
     return absl::InvalidArgumentError("job store: finish needs a terminal state");
   }
@@ -553,8 +597,10 @@ absl::Status SqliteJobStore::finish(std::string_view id, const JobOutcome& outco
   if (!txn.ok()) return txn.status();
   absl::StatusOr<SqliteStatement> stmt = db_.prepare(
       "UPDATE jobs SET state = ?1, progress = COALESCE(?2, progress), error_code = ?3, "
-      "error_message = ?4, end_us = ?5, stored_bytes = stored_bytes + ?7 "
-      "WHERE id = ?6 AND state = 'RUNNING' RETURNING seq");
+      "error_message = ?4, end_us = ?5, stored_bytes = stored_bytes + ?7, "
+      "lease_replica = NULL, lease_expiry_us = NULL "
+      "WHERE id = ?6 AND state = 'RUNNING' AND lease_replica = ?8 AND attempts = ?9 "
+      "RETURNING seq");
   if (!stmt.ok()) return stmt.status();
   stmt->bind_text(1, state_text(outcome.state));
   if (outcome.progress) {
@@ -570,12 +616,14 @@ absl::Status SqliteJobStore::finish(std::string_view id, const JobOutcome& outco
   stmt->bind_int64(7, outcome.state == Job::SUCCEEDED
                           ? static_cast<int64_t>(outcome.result.size() + outcome.solution.size())
                           : 0);
+  stmt->bind_text(8, run.replica);
+  stmt->bind_int64(9, run.attempt);
   absl::StatusOr<bool> row = stmt->step();
   if (!row.ok()) return row.status();
   if (!*row) {
     absl::StatusOr<JobRecord> job = get_locked(id);
     if (!job.ok()) return job.status();
-    return wrong_state(id, job->state, "only a RUNNING job can finish");
+    return lease_lost(*job, run);
   }
   const int64_t seq = stmt->column_int64(0);
   if (absl::Status s = stmt->run(); !s.ok()) return s;
@@ -591,10 +639,21 @@ absl::Status SqliteJobStore::finish(std::string_view id, const JobOutcome& outco
   return txn->commit();
 }
 
-absl::Status SqliteJobStore::requeue(std::string_view id) {
+absl::Status SqliteJobStore::requeue(std::string_view id, const RunLease& run) {
   std::lock_guard lock(mu_);
   if (absl::Status s = durable_locked(true); !s.ok()) return s;
-  return set_state_locked(id, Job::RUNNING, Job::QUEUED);
+  absl::StatusOr<SqliteStatement> stmt = db_.prepare(
+      "UPDATE jobs SET state = 'QUEUED', lease_replica = NULL, lease_expiry_us = NULL "
+      "WHERE id = ?1 AND state = 'RUNNING' AND lease_replica = ?2 AND attempts = ?3");
+  if (!stmt.ok()) return stmt.status();
+  stmt->bind_text(1, id);
+  stmt->bind_text(2, run.replica);
+  stmt->bind_int64(3, run.attempt);
+  if (absl::Status s = stmt->run(); !s.ok()) return s;
+  if (db_.changes() == 1) return absl::OkStatus();
+  absl::StatusOr<JobRecord> job = get_locked(id);
+  if (!job.ok()) return job.status();
+  return lease_lost(*job, run);
 }
 
 absl::StatusOr<JobRecord> SqliteJobStore::request_cancel(std::string_view id, absl::Time now) {
@@ -675,15 +734,16 @@ absl::StatusOr<int64_t> SqliteJobStore::remove_finished_before(absl::Time cutoff
   return removed;
 }
 
-absl::StatusOr<Recovery> SqliteJobStore::recover_running(absl::Time now, int max_crash_requeues) {
+absl::StatusOr<Recovery> SqliteJobStore::requeue_expired(absl::Time now, int max_crash_requeues) {
   std::lock_guard lock(mu_);
   if (absl::Status s = durable_locked(true); !s.ok()) return s;
   absl::StatusOr<SqliteTransaction> txn = SqliteTransaction::begin(db_);
   if (!txn.ok()) return txn.status();
   absl::StatusOr<SqliteStatement> running = db_.prepare(
       "SELECT id, cancel_requested, crash_requeues FROM jobs WHERE state = 'RUNNING' "
-      "ORDER BY seq");
+      "AND (lease_expiry_us IS NULL OR lease_expiry_us < ?1) ORDER BY seq");
   if (!running.ok()) return running.status();
+  running->bind_int64(1, absl::ToUnixMicros(now));
   struct Found {
     std::string id;
     bool cancel_requested;
@@ -701,16 +761,19 @@ absl::StatusOr<Recovery> SqliteJobStore::recover_running(absl::Time now, int max
   for (const Found& job : found) {
     absl::StatusOr<SqliteStatement> stmt = absl::InternalError("unset");
     if (job.cancel_requested) {
-      stmt = db_.prepare("UPDATE jobs SET state = 'CANCELLED', end_us = ?1 WHERE id = ?2");
+      stmt = db_.prepare(
+          "UPDATE jobs SET state = 'CANCELLED', end_us = ?1, lease_replica = NULL, "
+          "lease_expiry_us = NULL WHERE id = ?2");
       recovery.cancelled.push_back(job.id);
     } else if (job.crash_requeues >= max_crash_requeues) {
       stmt = db_.prepare(
-          "UPDATE jobs SET state = 'FAILED', end_us = ?1, error_code = ?3, error_message = ?4 "
-          "WHERE id = ?2");
+          "UPDATE jobs SET state = 'FAILED', end_us = ?1, error_code = ?3, error_message = ?4, "
+          "lease_replica = NULL, lease_expiry_us = NULL WHERE id = ?2");
       recovery.failed.push_back(job.id);
     } else {
       stmt = db_.prepare(
-          "UPDATE jobs SET state = 'QUEUED', crash_requeues = crash_requeues + 1 WHERE id = ?2");
+          "UPDATE jobs SET state = 'QUEUED', crash_requeues = crash_requeues + 1, "
+          "lease_replica = NULL, lease_expiry_us = NULL WHERE id = ?2");
       recovery.requeued.push_back(job.id);
     }
     if (!stmt.ok()) return stmt.status();
@@ -718,7 +781,7 @@ absl::StatusOr<Recovery> SqliteJobStore::recover_running(absl::Time now, int max
     stmt->bind_text(2, job.id);
     if (job.crash_requeues >= max_crash_requeues && !job.cancel_requested) {
       stmt->bind_int64(3, static_cast<int64_t>(absl::StatusCode::kAborted));
-      stmt->bind_text(4, absl::StrCat("the server stopped while this job ran, ",
+      stmt->bind_text(4, absl::StrCat("the server running this job stopped (its lease expired) ",
                                       job.crash_requeues + 1, " times; it is not re-queued again"));
     }
     if (absl::Status s = stmt->run(); !s.ok()) return s;

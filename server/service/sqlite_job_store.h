@@ -35,15 +35,17 @@ class SqliteJobStore final : public JobStore {
   absl::StatusOr<std::string> get_result(std::string_view id) override;
   absl::StatusOr<std::string> get_solution(std::string_view id) override;
   absl::StatusOr<JobPage> list(const ListQuery& query) override;
-  absl::StatusOr<std::optional<ClaimedJob>> claim_next(absl::Time now) override;
-  absl::Status update_progress(std::string_view id,
-                               const luxbound::v1::JobProgress& progress) override;
-  absl::Status finish(std::string_view id, const JobOutcome& outcome) override;
-  absl::Status requeue(std::string_view id) override;
+  absl::StatusOr<std::optional<ClaimedJob>> claim_next(absl::Time now, std::string_view replica,
+                                                       absl::Time lease_expiry) override;
+  absl::StatusOr<LeaseRenewal> renew_lease(
+      std::string_view id, const RunLease& run, absl::Time lease_expiry,
+      const std::optional<luxbound::v1::JobProgress>& progress) override;
+  absl::Status finish(std::string_view id, const RunLease& run, const JobOutcome& outcome) override;
+  absl::Status requeue(std::string_view id, const RunLease& run) override;
   absl::StatusOr<JobRecord> request_cancel(std::string_view id, absl::Time now) override;
   absl::Status remove(std::string_view id) override;
   absl::StatusOr<int64_t> remove_finished_before(absl::Time cutoff) override;
-  absl::StatusOr<Recovery> recover_running(absl::Time now, int max_crash_requeues) override;
+  absl::StatusOr<Recovery> requeue_expired(absl::Time now, int max_crash_requeues) override;
   absl::Status probe_write() override;
 
   // Fault injection for tests: the database may grow by at most `pages` more pages (new
@@ -61,7 +63,6 @@ class SqliteJobStore final : public JobStore {
   absl::StatusOr<JobRecord> get_locked(std::string_view id);
   // RESOURCE_EXHAUSTED if one more job of `new_bytes` would exceed `admission`.
   absl::Status admit_locked(std::string_view tenant, const Admission& admission, int64_t new_bytes);
-  absl::Status set_state_locked(std::string_view id, JobState from, JobState to);
   // Sets PRAGMA synchronous (FULL or NORMAL) for the next transactions.
   absl::Status durable_locked(bool full);
 

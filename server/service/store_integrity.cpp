@@ -115,7 +115,8 @@ absl::Status check_store_columns(SqliteDatabase& db, const std::filesystem::path
       {"jobs",
        {"seq", "id", "tenant", "state", "request_id", "fingerprint", "scene_name",
         "targets_summary", "progress", "error_code", "error_message", "create_us", "start_us",
-        "end_us", "attempts", "crash_requeues", "cancel_requested", "stored_bytes"}},
+        "end_us", "attempts", "crash_requeues", "cancel_requested", "stored_bytes",
+        "lease_replica", "lease_expiry_us"}},
       {"job_data", {"seq", "scene", "targets", "result", "solution"}},
   };
   for (const Table& table : tables) {

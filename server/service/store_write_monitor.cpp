@@ -88,28 +88,33 @@ absl::StatusOr<CreatedJob> StoreWriteMonitor::create(const NewJob& job) {
   return created;
 }
 
-absl::StatusOr<std::optional<ClaimedJob>> StoreWriteMonitor::claim_next(absl::Time now) {
-  absl::StatusOr<std::optional<ClaimedJob>> claimed = store_->claim_next(now);
+absl::StatusOr<std::optional<ClaimedJob>> StoreWriteMonitor::claim_next(absl::Time now,
+                                                                        std::string_view replica,
+                                                                        absl::Time lease_expiry) {
+  absl::StatusOr<std::optional<ClaimedJob>> claimed =
+      store_->claim_next(now, replica, lease_expiry);
   // A claim that found nothing wrote nothing: it proves nothing about the disk.
   if (!claimed.ok() || claimed->has_value()) record(claimed.status());
   return claimed;
 }
 
-absl::Status StoreWriteMonitor::update_progress(std::string_view id,
-                                                const luxbound::v1::JobProgress& progress) {
-  absl::Status s = store_->update_progress(id, progress);
+absl::StatusOr<LeaseRenewal> StoreWriteMonitor::renew_lease(
+    std::string_view id, const RunLease& run, absl::Time lease_expiry,
+    const std::optional<luxbound::v1::JobProgress>& progress) {
+  absl::StatusOr<LeaseRenewal> renewal = store_->renew_lease(id, run, lease_expiry, progress);
+  record(renewal.status());
+  return renewal;
+}
+
+absl::Status StoreWriteMonitor::finish(std::string_view id, const RunLease& run,
+                                       const JobOutcome& outcome) {
+  absl::Status s = store_->finish(id, run, outcome);
   record(s);
   return s;
 }
 
-absl::Status StoreWriteMonitor::finish(std::string_view id, const JobOutcome& outcome) {
-  absl::Status s = store_->finish(id, outcome);
-  record(s);
-  return s;
-}
-
-absl::Status StoreWriteMonitor::requeue(std::string_view id) {
-  absl::Status s = store_->requeue(id);
+absl::Status StoreWriteMonitor::requeue(std::string_view id, const RunLease& run) {
+  absl::Status s = store_->requeue(id, run);
   record(s);
   return s;
 }
@@ -132,9 +137,9 @@ absl::StatusOr<int64_t> StoreWriteMonitor::remove_finished_before(absl::Time cut
   return removed;
 }
 
-absl::StatusOr<Recovery> StoreWriteMonitor::recover_running(absl::Time now,
+absl::StatusOr<Recovery> StoreWriteMonitor::requeue_expired(absl::Time now,
                                                             int max_crash_requeues) {
-  absl::StatusOr<Recovery> recovery = store_->recover_running(now, max_crash_requeues);
+  absl::StatusOr<Recovery> recovery = store_->requeue_expired(now, max_crash_requeues);
   record(recovery.status());
   return recovery;
 }

@@ -38,15 +38,17 @@ class StoreWriteMonitor final : public JobStore {
     return store_->get_solution(id);
   }
   absl::StatusOr<JobPage> list(const ListQuery& query) override { return store_->list(query); }
-  absl::StatusOr<std::optional<ClaimedJob>> claim_next(absl::Time now) override;
-  absl::Status update_progress(std::string_view id,
-                               const luxbound::v1::JobProgress& progress) override;
-  absl::Status finish(std::string_view id, const JobOutcome& outcome) override;
-  absl::Status requeue(std::string_view id) override;
+  absl::StatusOr<std::optional<ClaimedJob>> claim_next(absl::Time now, std::string_view replica,
+                                                       absl::Time lease_expiry) override;
+  absl::StatusOr<LeaseRenewal> renew_lease(
+      std::string_view id, const RunLease& run, absl::Time lease_expiry,
+      const std::optional<luxbound::v1::JobProgress>& progress) override;
+  absl::Status finish(std::string_view id, const RunLease& run, const JobOutcome& outcome) override;
+  absl::Status requeue(std::string_view id, const RunLease& run) override;
   absl::StatusOr<JobRecord> request_cancel(std::string_view id, absl::Time now) override;
   absl::Status remove(std::string_view id) override;
   absl::StatusOr<int64_t> remove_finished_before(absl::Time cutoff) override;
-  absl::StatusOr<Recovery> recover_running(absl::Time now, int max_crash_requeues) override;
+  absl::StatusOr<Recovery> requeue_expired(absl::Time now, int max_crash_requeues) override;
   absl::Status probe_write() override { return probe(); }
 
  private:

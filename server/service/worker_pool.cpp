@@ -48,7 +48,9 @@ void WorkerPool::work() {
       seen = notifications_;
       ++busy_;
     }
-    absl::StatusOr<std::optional<ClaimedJob>> claimed = context_.store->claim_next(absl::Now());
+    const absl::Time now = absl::Now();
+    absl::StatusOr<std::optional<ClaimedJob>> claimed =
+        context_.store->claim_next(now, context_.lease.replica, now + context_.lease.lease);
     const bool ran = claimed.ok() && claimed->has_value();
     if (!claimed.ok()) {
       // An unwritable store (a full disk) is logged once, by the store's monitor.

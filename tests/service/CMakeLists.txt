@@ -25,7 +25,13 @@ gtest_discover_tests(job_store_test DISCOVERY_TIMEOUT 60 TEST_FILTER "*/sqlite"
 add_test(NAME job_store_test.postgresql COMMAND job_store_test --gtest_filter=*/postgresql)
 luxbound_postgres_test(postgres_job_store_test postgres_job_store_test.cpp)
 add_test(NAME postgres_job_store_test COMMAND postgres_job_store_test)
-set_tests_properties(job_store_test.postgresql postgres_job_store_test
+# End to end: three luxbound-server replicas over one PostgreSQL, one killed mid-job.
+luxbound_postgres_test(replicas_e2e_test replicas_e2e_test.cpp)
+target_compile_definitions(replicas_e2e_test
+                           PRIVATE LUXBOUND_SERVER_PATH="$<TARGET_FILE:luxbound-server>")
+add_dependencies(replicas_e2e_test luxbound-server)
+add_test(NAME replicas_e2e_test COMMAND replicas_e2e_test)
+set_tests_properties(job_store_test.postgresql postgres_job_store_test replicas_e2e_test
                      PROPERTIES LABELS "service;postgresql" TIMEOUT 120
                                 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 luxbound_service_test(store_integrity_test store_integrity_test.cpp)

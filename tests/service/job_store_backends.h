@@ -49,6 +49,33 @@ class PostgresBackend final : public StoreBackend {
   std::string url_;
 };
 
+// Claims, heartbeats and outcomes as a test's replica: leases of kTestLease.
+inline constexpr absl::Duration kTestLease = absl::Seconds(30);
+
+inline absl::StatusOr<std::optional<ClaimedJob>> claim(JobStore& store, absl::Time now,
+                                                       const std::string& replica = "replica-a") {
+  return store.claim_next(now, replica, now + kTestLease);
+}
+
+// The lease the job is RUNNING under now (none if it is not RUNNING).
+inline RunLease current_lease(JobStore& store, const std::string& id) {
+  absl::StatusOr<JobRecord> job = store.get(id);
+  if (!job.ok() || job->state != luxbound::v1::Job::RUNNING) return {};
+  return {job->lease_replica, job->attempts};
+}
+
+// finish, requeue and a heartbeat with progress by the run that holds the job now.
+inline absl::Status finish_run(JobStore& store, const std::string& id, const JobOutcome& outcome) {
+  return store.finish(id, current_lease(store, id), outcome);
+}
+inline absl::Status requeue_run(JobStore& store, const std::string& id) {
+  return store.requeue(id, current_lease(store, id));
+}
+inline absl::Status renew(JobStore& store, const std::string& id,
+                          const luxbound::v1::JobProgress& progress, absl::Time now) {
+  return store.renew_lease(id, current_lease(store, id), now + kTestLease, progress).status();
+}
+
 // A fresh PostgreSQL database on the shared test server; null with `why` if none starts.
 inline std::unique_ptr<PostgresBackend> make_postgres_backend(std::string* why) {
   PostgresTestServer* server = shared_postgres(why);

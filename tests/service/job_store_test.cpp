@@ -103,18 +103,18 @@ TEST_P(JobStoreTest, EverythingSurvivesReopening) {
     auto store = open_store();
     queued = create(*store, "queued");
     done = create(*store, "done");
-    absl::StatusOr<std::optional<ClaimedJob>> claimed = store->claim_next(kT0);
+    absl::StatusOr<std::optional<ClaimedJob>> claimed = testing::claim(*store, kT0);
     ASSERT_TRUE(claimed.ok() && claimed->has_value());
     ASSERT_EQ((*claimed)->job.id, queued);  // oldest first
-    store->requeue(queued).IgnoreError();
-    claimed = store->claim_next(kT0);  // `queued` again: it is still the oldest
-    claimed = store->claim_next(kT0);
+    testing::requeue_run(*store, queued).IgnoreError();
+    claimed = testing::claim(*store, kT0);  // `queued` again: it is still the oldest
+    claimed = testing::claim(*store, kT0);
     ASSERT_TRUE(claimed.ok() && claimed->has_value());
     ASSERT_EQ((*claimed)->job.id, done);
     luxbound::v1::JobProgress progress;
     progress.set_elements(42);
     JobOutcome outcome{Job::SUCCEEDED, "result bytes", absl::OkStatus(), progress, kT0, "elements"};
-    ASSERT_TRUE(store->finish(done, outcome).ok());
+    ASSERT_TRUE(testing::finish_run(*store, done, outcome).ok());
   }
   auto store = open_store();
   absl::StatusOr<JobRecord> done_record = store->get(done);
@@ -157,8 +157,8 @@ TEST_P(JobStoreTest, ListPagesInSubmissionOrderAndFiltersByState) {
   std::vector<std::string> all;
   for (int i = 0; i < 7; ++i) all.push_back(create(*store, absl::StrCat("s", i)));
   // all[0] and all[1] run; all[1] is then cancelled (cancel_requested) and all[2] cancelled.
-  ASSERT_TRUE(store->claim_next(kT0).ok());
-  ASSERT_TRUE(store->claim_next(kT0).ok());
+  ASSERT_TRUE(testing::claim(*store, kT0).ok());
+  ASSERT_TRUE(testing::claim(*store, kT0).ok());
   ASSERT_TRUE(store->request_cancel(all[2], kT0).ok());
 
   std::vector<std::string> paged;
@@ -198,17 +198,17 @@ TEST_P(JobStoreTest, ListPagesInSubmissionOrderAndFiltersByState) {
 TEST_P(JobStoreTest, ClaimTakesTheOldestQueuedJobOnce) {
   auto store = open_store();
   const std::string a = create(*store, "a"), b = create(*store, "b");
-  absl::StatusOr<std::optional<ClaimedJob>> first = store->claim_next(kT0 + absl::Seconds(1));
+  absl::StatusOr<std::optional<ClaimedJob>> first = testing::claim(*store, kT0 + absl::Seconds(1));
   ASSERT_TRUE(first.ok() && first->has_value());
   EXPECT_EQ((*first)->job.id, a);
   EXPECT_EQ((*first)->job.state, Job::RUNNING);
   EXPECT_EQ((*first)->job.attempts, 1);
   EXPECT_EQ((*first)->job.start_time, kT0 + absl::Seconds(1));
   EXPECT_EQ((*first)->input.scene, "a");
-  absl::StatusOr<std::optional<ClaimedJob>> second = store->claim_next(kT0);
+  absl::StatusOr<std::optional<ClaimedJob>> second = testing::claim(*store, kT0);
   ASSERT_TRUE(second.ok() && second->has_value());
   EXPECT_EQ((*second)->job.id, b);
-  absl::StatusOr<std::optional<ClaimedJob>> none = store->claim_next(kT0);
+  absl::StatusOr<std::optional<ClaimedJob>> none = testing::claim(*store, kT0);
   ASSERT_TRUE(none.ok());
   EXPECT_FALSE(none->has_value());
 }
@@ -218,16 +218,16 @@ TEST_P(JobStoreTest, ProgressAndOutcomesApplyToRunningJobsOnly) {
   const std::string id = create(*store, "a");
   luxbound::v1::JobProgress progress;
   progress.set_round(3);
-  ASSERT_TRUE(store->update_progress(id, progress).ok());
+  ASSERT_TRUE(testing::renew(*store, id, progress, kT0).ok());
   EXPECT_FALSE(store->get(id)->progress.has_value());  // QUEUED: ignored
   const JobOutcome failed{Job::FAILED, "", absl::InternalError("boom"), std::nullopt, kT0, ""};
-  EXPECT_EQ(store->finish(id, failed).code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_EQ(testing::finish_run(*store, id, failed).code(), absl::StatusCode::kFailedPrecondition);
 
-  ASSERT_TRUE(store->claim_next(kT0).ok());
-  ASSERT_TRUE(store->update_progress(id, progress).ok());
+  ASSERT_TRUE(testing::claim(*store, kT0).ok());
+  ASSERT_TRUE(testing::renew(*store, id, progress, kT0).ok());
   EXPECT_EQ(store->get(id)->progress->round(), 3);
   EXPECT_EQ(store->get_result(id).status().code(), absl::StatusCode::kFailedPrecondition);
-  ASSERT_TRUE(store->finish(id, failed).ok());
+  ASSERT_TRUE(testing::finish_run(*store, id, failed).ok());
   absl::StatusOr<JobRecord> record = store->get(id);
   ASSERT_TRUE(record.ok());
   EXPECT_EQ(record->state, Job::FAILED);
@@ -239,7 +239,7 @@ TEST_P(JobStoreTest, ProgressAndOutcomesApplyToRunningJobsOnly) {
 TEST_P(JobStoreTest, CancelDependsOnTheState) {
   auto store = open_store();
   const std::string running = create(*store, "r"), queued = create(*store, "q");
-  ASSERT_TRUE(store->claim_next(kT0).ok());
+  ASSERT_TRUE(testing::claim(*store, kT0).ok());
 
   absl::StatusOr<JobRecord> r = store->request_cancel(running, kT0);
   ASSERT_TRUE(r.ok());
@@ -251,7 +251,8 @@ TEST_P(JobStoreTest, CancelDependsOnTheState) {
   EXPECT_EQ(q->end_time, kT0 + absl::Seconds(2));
   EXPECT_TRUE(store->request_cancel(queued, kT0).ok());  // again: unchanged
 
-  ASSERT_TRUE(store->finish(running, {Job::SUCCEEDED, "x", {}, std::nullopt, kT0, ""}).ok());
+  ASSERT_TRUE(
+      testing::finish_run(*store, running, {Job::SUCCEEDED, "x", {}, std::nullopt, kT0, ""}).ok());
   EXPECT_EQ(store->request_cancel(running, kT0).status().code(),
             absl::StatusCode::kFailedPrecondition);
   EXPECT_EQ(store->request_cancel("0000000000000000", kT0).status().code(),
@@ -262,10 +263,12 @@ TEST_P(JobStoreTest, ASucceededJobKeepsItsResultAndSolution) {
   auto store = open_store();
   const std::string id = create(*store, "a");
   EXPECT_EQ(store->get_solution(id).status().code(), absl::StatusCode::kFailedPrecondition);
-  ASSERT_TRUE(store->claim_next(kT0).ok());
+  ASSERT_TRUE(testing::claim(*store, kT0).ok());
   // Every byte value survives, NUL and high bytes included.
   const std::string result("r\0\xff\x01result", 10), solution("s\0\x80solution", 11);
-  ASSERT_TRUE(store->finish(id, {Job::SUCCEEDED, result, {}, std::nullopt, kT0, solution}).ok());
+  ASSERT_TRUE(
+      testing::finish_run(*store, id, {Job::SUCCEEDED, result, {}, std::nullopt, kT0, solution})
+          .ok());
   EXPECT_EQ(*store->get_result(id), result);
   EXPECT_EQ(*store->get_solution(id), solution);
   EXPECT_EQ(store->get_result("0000000000000000").status().code(), absl::StatusCode::kNotFound);
@@ -303,12 +306,12 @@ TEST_P(JobStoreTest, RecoveryRequeuesRunningJobsAfterReopening) {
     plain = create(*store, "plain");
     cancelled = create(*store, "cancelled");
     queued = create(*store, "queued");
-    ASSERT_TRUE(store->claim_next(kT0).ok());
-    ASSERT_TRUE(store->claim_next(kT0).ok());
+    ASSERT_TRUE(testing::claim(*store, kT0).ok());
+    ASSERT_TRUE(testing::claim(*store, kT0).ok());
     ASSERT_TRUE(store->request_cancel(cancelled, kT0).ok());
   }  // as if killed: two jobs left RUNNING
   auto store = open_store();
-  absl::StatusOr<Recovery> recovery = store->recover_running(kT0 + absl::Minutes(1), 3);
+  absl::StatusOr<Recovery> recovery = store->requeue_expired(kT0 + absl::Minutes(1), 3);
   ASSERT_TRUE(recovery.ok()) << recovery.status();
   EXPECT_THAT(recovery->requeued, ElementsAre(plain));
   EXPECT_THAT(recovery->cancelled, ElementsAre(cancelled));
@@ -317,7 +320,7 @@ TEST_P(JobStoreTest, RecoveryRequeuesRunningJobsAfterReopening) {
   EXPECT_EQ(store->get(plain)->crash_requeues, 1);
   EXPECT_EQ(store->get(cancelled)->state, Job::CANCELLED);
   EXPECT_EQ(store->get(queued)->state, Job::QUEUED);
-  absl::StatusOr<std::optional<ClaimedJob>> again = store->claim_next(kT0);
+  absl::StatusOr<std::optional<ClaimedJob>> again = testing::claim(*store, kT0);
   ASSERT_TRUE(again.ok() && again->has_value());
   EXPECT_EQ((*again)->job.id, plain);  // still the oldest
   EXPECT_EQ((*again)->job.attempts, 2);
@@ -327,18 +330,93 @@ TEST_P(JobStoreTest, AJobThatKeepsDyingWithTheServerFails) {
   auto store = open_store();
   const std::string id = create(*store, "poison");
   for (int restart = 0; restart < 3; ++restart) {
-    ASSERT_TRUE(store->claim_next(kT0).ok());
-    absl::StatusOr<Recovery> recovery = store->recover_running(kT0, 3);
+    ASSERT_TRUE(testing::claim(*store, kT0).ok());
+    absl::StatusOr<Recovery> recovery = store->requeue_expired(kT0 + absl::Minutes(1), 3);
     ASSERT_TRUE(recovery.ok());
     EXPECT_THAT(recovery->requeued, ElementsAre(id));
   }
-  ASSERT_TRUE(store->claim_next(kT0).ok());
-  absl::StatusOr<Recovery> recovery = store->recover_running(kT0, 3);
+  ASSERT_TRUE(testing::claim(*store, kT0).ok());
+  absl::StatusOr<Recovery> recovery = store->requeue_expired(kT0 + absl::Minutes(1), 3);
   ASSERT_TRUE(recovery.ok());
   EXPECT_THAT(recovery->failed, ElementsAre(id));
   absl::StatusOr<JobRecord> record = store->get(id);
   EXPECT_EQ(record->state, Job::FAILED);
   EXPECT_EQ(record->error.code(), absl::StatusCode::kAborted);
+}
+
+TEST_P(JobStoreTest, AClaimLeasesTheJobToItsReplicaUntilTheExpiry) {
+  auto store = open_store();
+  const std::string id = create(*store, "a");
+  absl::StatusOr<std::optional<ClaimedJob>> claimed =
+      store->claim_next(kT0, "replica-a", kT0 + absl::Seconds(30));
+  ASSERT_TRUE(claimed.ok() && claimed->has_value()) << claimed.status();
+  EXPECT_EQ((*claimed)->job.lease_replica, "replica-a");
+  EXPECT_EQ((*claimed)->job.lease_expiry, kT0 + absl::Seconds(30));
+  EXPECT_EQ((*claimed)->lease().attempt, 1);
+  const RunLease run = (*claimed)->lease();
+
+  // Not expired yet: nobody re-queues it.
+  absl::StatusOr<Recovery> early = store->requeue_expired(kT0 + absl::Seconds(29), 3);
+  ASSERT_TRUE(early.ok()) << early.status();
+  EXPECT_TRUE(early->requeued.empty());
+  // A heartbeat moves the expiry and stores the progress.
+  luxbound::v1::JobProgress progress;
+  progress.set_round(7);
+  absl::StatusOr<LeaseRenewal> renewal =
+      store->renew_lease(id, run, kT0 + absl::Seconds(60), progress);
+  ASSERT_TRUE(renewal.ok()) << renewal.status();
+  EXPECT_TRUE(renewal->held);
+  EXPECT_FALSE(renewal->cancel_requested);
+  EXPECT_EQ(store->get(id)->lease_expiry, kT0 + absl::Seconds(60));
+  EXPECT_EQ(store->get(id)->progress->round(), 7);
+  EXPECT_TRUE(store->requeue_expired(kT0 + absl::Seconds(59), 3)->requeued.empty());
+
+  // Expired (its server died): any replica re-queues it, counted as a crash.
+  absl::StatusOr<Recovery> late = store->requeue_expired(kT0 + absl::Seconds(61), 3);
+  ASSERT_TRUE(late.ok()) << late.status();
+  EXPECT_THAT(late->requeued, ElementsAre(id));
+  absl::StatusOr<JobRecord> queued = store->get(id);
+  EXPECT_EQ(queued->state, Job::QUEUED);
+  EXPECT_EQ(queued->crash_requeues, 1);
+  EXPECT_EQ(queued->lease_replica, "");
+  EXPECT_FALSE(queued->lease_expiry.has_value());
+
+  // The old run has lost it: its heartbeat says so and changes nothing, its outcome is refused.
+  renewal = store->renew_lease(id, run, kT0 + absl::Seconds(90), progress);
+  ASSERT_TRUE(renewal.ok());
+  EXPECT_FALSE(renewal->held);
+  claimed = store->claim_next(kT0 + absl::Seconds(62), "replica-b", kT0 + absl::Seconds(92));
+  ASSERT_TRUE(claimed.ok() && claimed->has_value());
+  EXPECT_EQ((*claimed)->lease().attempt, 2);
+  const JobOutcome outcome{Job::SUCCEEDED, "r", {}, std::nullopt, kT0, ""};
+  absl::Status stale = store->finish(id, run, outcome);
+  EXPECT_EQ(stale.code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(stale.message(), HasSubstr("RUNNING as attempt 2 on replica-b, not as attempt 1"));
+  EXPECT_EQ(store->requeue(id, run).code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_FALSE(store->renew_lease(id, run, kT0, std::nullopt)->held);
+  EXPECT_EQ(store->get(id)->lease_expiry, kT0 + absl::Seconds(92));
+  // The new run ends it, once.
+  ASSERT_TRUE(store->finish(id, (*claimed)->lease(), outcome).ok());
+  EXPECT_EQ(store->get(id)->state, Job::SUCCEEDED);
+  EXPECT_EQ(store->finish(id, (*claimed)->lease(), outcome).code(),
+            absl::StatusCode::kFailedPrecondition);
+}
+
+TEST_P(JobStoreTest, HeartbeatsTellTheRunAboutACancelRequest) {
+  auto store = open_store();
+  const std::string id = create(*store, "a");
+  absl::StatusOr<std::optional<ClaimedJob>> claimed = testing::claim(*store, kT0);
+  ASSERT_TRUE(claimed.ok() && claimed->has_value());
+  ASSERT_TRUE(store->request_cancel(id, kT0).ok());  // on any replica
+  absl::StatusOr<LeaseRenewal> renewal =
+      store->renew_lease(id, (*claimed)->lease(), kT0 + absl::Seconds(30), std::nullopt);
+  ASSERT_TRUE(renewal.ok());
+  EXPECT_TRUE(renewal->held);
+  EXPECT_TRUE(renewal->cancel_requested);
+  // A shutdown's requeue gives the job back without counting a crash.
+  ASSERT_TRUE(store->requeue(id, (*claimed)->lease()).ok());
+  EXPECT_EQ(store->get(id)->crash_requeues, 0);
+  EXPECT_EQ(store->get(id)->state, Job::QUEUED);
 }
 
 TEST_P(JobStoreTest, ConcurrentCreatesAndClaimsLoseNothing) {
@@ -352,7 +430,7 @@ TEST_P(JobStoreTest, ConcurrentCreatesAndClaimsLoseNothing) {
     threads.emplace_back([&, t] {
       for (int i = 0; i < kPerThread; ++i) {
         const std::string id = create(*store, absl::StrCat("t", t));
-        absl::StatusOr<std::optional<ClaimedJob>> c = store->claim_next(kT0);
+        absl::StatusOr<std::optional<ClaimedJob>> c = testing::claim(*store, kT0);
         std::lock_guard lock(mu);
         created.insert(id);
         if (c.ok() && c->has_value()) {
@@ -430,17 +508,17 @@ TEST_P(JobStoreTest, AdmissionLimitsEachTenantsActiveJobsAndStoredBytes) {
   other.tenant = "globex";
   EXPECT_TRUE(store->create(other).ok());
   // A finished job no longer counts as active.
-  ASSERT_TRUE(store->claim_next(kT0).ok());
+  ASSERT_TRUE(testing::claim(*store, kT0).ok());
   JobOutcome outcome;
   outcome.result = std::string(1000, 'r');
   outcome.end_time = kT0;
-  absl::StatusOr<std::optional<ClaimedJob>> claimed = store->claim_next(kT0);
+  absl::StatusOr<std::optional<ClaimedJob>> claimed = testing::claim(*store, kT0);
   ASSERT_TRUE(claimed.ok() && claimed->has_value());
   ListQuery query;
   query.tenant = "acme";
   const std::vector<std::string> acme = ids(*store->list(query));
   ASSERT_EQ(acme.size(), 2u);
-  ASSERT_TRUE(store->finish(acme[0], outcome).ok());
+  ASSERT_TRUE(testing::finish_run(*store, acme[0], outcome).ok());
   EXPECT_TRUE(store->create(job).ok());
 
   // Stored bytes: each job's scene and targets ("scene-1", "targets of scene-1": 25 bytes),

@@ -43,7 +43,7 @@ struct FaultRunOptions {
 struct FaultRunReport {
   int kills = 0;
   int kills_with_submissions_in_flight = 0;
-  int requeued_after_kill = 0;  // "was RUNNING when the previous server stopped" lines
+  int requeued_after_kill = 0;  // "its run's lease expired ...: re-queued" lines
   int kills_mid_solve = 0, jobs_killed_mid_solve = 0;                // fault_run::kill_moments
   int kills_in_outcome_write = 0, jobs_killed_in_outcome_write = 0;  // solved, not yet stored
   int submit_attempts_failed = 0;  // RPC errors while the server was down or dying
@@ -141,7 +141,8 @@ inline std::string job_of(const std::string& line) {
 }
 
 inline KillMoments kill_moments(const std::string& log) {
-  constexpr const char* kRequeued = "was RUNNING when the previous server stopped";
+  constexpr const char* kRequeued =
+      "its run's lease expired (the server running it stopped): re-queued";
   // A server's recovery lines come before its "serving on": so each stretch from one
   // "serving on" to the next holds a server's lines, then its successor's recovery.
   std::vector<std::vector<std::string>> stretches(1);
@@ -347,8 +348,8 @@ inline FaultRunReport run_kill_restart_faults(const FaultRunOptions& options) {
     report.problems.push_back("the SIGTERM job did not start");
   }
   const std::string log = fault_run::read_text(log_path);
-  report.requeued_after_kill =
-      fault_run::count_of(log, "was RUNNING when the previous server stopped");
+  report.requeued_after_kill = fault_run::count_of(
+      log, "its run's lease expired (the server running it stopped): re-queued");
   const fault_run::KillMoments moments = fault_run::kill_moments(log);
   report.kills_mid_solve = moments.kills_mid_solve;
   report.jobs_killed_mid_solve = moments.jobs_mid_solve;

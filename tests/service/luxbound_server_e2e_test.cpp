@@ -107,7 +107,7 @@ TEST_F(LuxboundServerE2e, KillMinusNineMidJobThenRestartLosesNoAcknowledgedJob) 
     EXPECT_EQ(watched.events.back().state(), Job::SUCCEEDED) << name;
   }
   EXPECT_EQ(testing::get_job(*stub, slow.name()).attempts(), 2);
-  EXPECT_THAT(log(), HasSubstr(slow.name() + ": was RUNNING when the previous server stopped"));
+  EXPECT_THAT(log(), HasSubstr(slow.name() + ": its run's lease expired"));
   luxbound::v1::SolveResult result;
   grpc::ClientContext context;
   luxbound::v1::GetResultRequest request;

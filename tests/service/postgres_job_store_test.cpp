@@ -73,7 +73,7 @@ TEST_F(PostgresJobStoreTest, ReplicasOnOneDatabaseNeverClaimTheSameJob) {
   for (int r = 0; r < kReplicas; ++r) {
     threads.emplace_back([&, r] {
       for (;;) {
-        absl::StatusOr<std::optional<ClaimedJob>> c = stores[r]->claim_next(kT0);
+        absl::StatusOr<std::optional<ClaimedJob>> c = testing::claim(*stores[r], kT0);
         ASSERT_TRUE(c.ok()) << c.status();
         if (!c->has_value()) return;
         std::lock_guard lock(mu);
@@ -88,6 +88,38 @@ TEST_F(PostgresJobStoreTest, ReplicasOnOneDatabaseNeverClaimTheSameJob) {
   for (int r = 0; r < kReplicas; ++r) EXPECT_GT(per_replica[r], 0) << "replica " << r;
 }
 
+// Every replica sweeps expired leases; sweeping at once, they re-queue each job once.
+TEST_F(PostgresJobStoreTest, ReplicasSweepingAtOnceRequeueEachExpiredJobOnce) {
+  constexpr int kReplicas = 3, kJobs = 30;
+  std::vector<std::unique_ptr<PostgresJobStore>> stores;
+  for (int i = 0; i < kReplicas; ++i) stores.push_back(open_store());
+  for (int i = 0; i < kJobs; ++i) {
+    ASSERT_TRUE(stores[0]->create(new_job(absl::StrCat(i))).ok());
+    ASSERT_TRUE(stores[0]->claim_next(kT0, "dead", kT0 + absl::Seconds(1)).ok());
+  }
+  std::vector<Recovery> swept(kReplicas);
+  std::vector<std::thread> threads;
+  for (int r = 0; r < kReplicas; ++r) {
+    threads.emplace_back([&, r] {
+      absl::StatusOr<Recovery> recovery = stores[r]->requeue_expired(kT0 + absl::Seconds(2), 3);
+      ASSERT_TRUE(recovery.ok()) << recovery.status();
+      swept[r] = *recovery;
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  std::multiset<std::string> requeued;
+  for (const Recovery& r : swept) requeued.insert(r.requeued.begin(), r.requeued.end());
+  EXPECT_EQ(requeued.size(), size_t{kJobs});
+  EXPECT_EQ(std::set<std::string>(requeued.begin(), requeued.end()).size(), size_t{kJobs});
+  ListQuery queued;
+  queued.states = {Job::QUEUED};
+  queued.limit = 100;
+  absl::StatusOr<JobPage> page = stores[1]->list(queued);
+  ASSERT_TRUE(page.ok());
+  ASSERT_EQ(page->jobs.size(), size_t{kJobs});
+  for (const JobRecord& job : page->jobs) EXPECT_EQ(job.crash_requeues, 1) << job.id;
+}
+
 TEST_F(PostgresJobStoreTest, TheSchemaVersionIsRecordedAndANewerOneRefused) {
   ASSERT_NE(open_store(), nullptr);
   ASSERT_NE(open_store(), nullptr);  // a second open migrates nothing
@@ -95,12 +127,11 @@ TEST_F(PostgresJobStoreTest, TheSchemaVersionIsRecordedAndANewerOneRefused) {
   {
     pqxx::work w(c);
     EXPECT_EQ(w.exec1("SELECT COUNT(*) FROM luxbound_schema")[0].as<int>(), 1);
-    EXPECT_EQ(w.exec1("SELECT version FROM luxbound_schema")[0].as<int>(), 1);
+    EXPECT_EQ(w.exec1("SELECT version FROM luxbound_schema")[0].as<int>(), 2);
     w.exec("UPDATE luxbound_schema SET version = 99");
     w.commit();
   }
-  absl::StatusOr<std::unique_ptr<PostgresJobStore>> store =
-      PostgresJobStore::open(backend_->url());
+  absl::StatusOr<std::unique_ptr<PostgresJobStore>> store = PostgresJobStore::open(backend_->url());
   ASSERT_FALSE(store.ok());
   EXPECT_EQ(store.status().code(), absl::StatusCode::kFailedPrecondition);
   EXPECT_THAT(store.status().message(), HasSubstr("schema version 99 is newer"));
@@ -117,11 +148,11 @@ TEST_F(PostgresJobStoreTest, ValuesAboveTheLimitAreRefusedOrFailTheJob) {
               HasSubstr("the scene is 1001 bytes; the PostgreSQL job store keeps at most 1000"));
   big.input.scene.resize(1000);  // at the limit: stored
   const std::string id = store->create(big)->job.id;
-  ASSERT_TRUE(store->claim_next(kT0).ok());
+  ASSERT_TRUE(testing::claim(*store, kT0).ok());
   JobOutcome outcome;
   outcome.result.assign(1001, 'r');
   outcome.end_time = kT0;
-  ASSERT_TRUE(store->finish(id, outcome).ok());
+  ASSERT_TRUE(testing::finish_run(*store, id, outcome).ok());
   absl::StatusOr<JobRecord> job = store->get(id);
   ASSERT_TRUE(job.ok());
   EXPECT_EQ(job->state, Job::FAILED);  // not left RUNNING for ever
@@ -145,8 +176,9 @@ TEST_F(PostgresJobStoreTest, ALostConnectionIsUnavailableOnceThenReopened) {
   {
     pqxx::connection admin(backend_->url());
     pqxx::work w(admin);
-    w.exec("SELECT pg_terminate_backend(pid) FROM pg_stat_activity "
-           "WHERE datname = current_database() AND pid <> pg_backend_pid()");
+    w.exec(
+        "SELECT pg_terminate_backend(pid) FROM pg_stat_activity "
+        "WHERE datname = current_database() AND pid <> pg_backend_pid()");
     w.commit();
   }
   absl::StatusOr<JobRecord> lost = store->get(id);

@@ -53,7 +53,8 @@ class PostgresTestServer {
   static std::unique_ptr<PostgresTestServer> start(std::string* why) {
     const std::filesystem::path bindir = find_bindir();
     if (bindir.empty()) {
-      *why = "PostgreSQL is not installed (no /usr/lib/postgresql/N/bin; apt-get install postgresql)";
+      *why =
+          "PostgreSQL is not installed (no /usr/lib/postgresql/N/bin; apt-get install postgresql)";
       return nullptr;
     }
     std::unique_ptr<PostgresTestServer> server(new PostgresTestServer(bindir));
@@ -81,18 +82,26 @@ class PostgresTestServer {
 
   // libpq connection string of `database` on this server.
   std::string url(const std::string& database) const {
-    return "host=" + dir_.string() + " port=" + std::to_string(kPort) + " user=luxbound dbname=" +
-           database;
+    return "host=" + dir_.string() + " port=" + std::to_string(kPort) +
+           " user=luxbound dbname=" + database;
   }
 
-  // A new, empty database; returns its connection string.
-  std::string create_database() {
+  // The same as a postgresql:// URL (what luxbound-server's --store takes).
+  std::string uri(const std::string& database) const {
+    return "postgresql://luxbound@/" + database + "?host=" + dir_.string() +
+           "&port=" + std::to_string(kPort);
+  }
+
+  // A new, empty database; returns its name.
+  std::string new_database() {
     static std::atomic<int> counter{0};
     const std::string name = "test_" + std::to_string(getpid()) + "_" + std::to_string(counter++);
     pqxx::connection admin(url("postgres"));
     pqxx::nontransaction(admin).exec("CREATE DATABASE " + name);
-    return url(name);
+    return name;
   }
+  // A new, empty database; returns its connection string.
+  std::string create_database() { return url(new_database()); }
 
   const std::filesystem::path& dir() const { return dir_; }
 
@@ -133,11 +142,11 @@ class PostgresTestServer {
       return false;
     }
     // No durability needed for tests: fsync off makes a commit cost no disk flush.
-    postmaster_ = spawn({(bindir_ / "postgres").string(), "-D", data, "-k", dir_.string(), "-p",
-                         std::to_string(kPort), "-c", "listen_addresses=", "-c", "fsync=off", "-c",
-                         "synchronous_commit=off", "-c", "full_page_writes=off", "-c",
-                         "max_connections=200"},
-                        log, /*die_with_parent=*/true);
+    postmaster_ =
+        spawn({(bindir_ / "postgres").string(), "-D", data, "-k", dir_.string(), "-p",
+               std::to_string(kPort), "-c", "listen_addresses=", "-c", "fsync=off", "-c",
+               "synchronous_commit=off", "-c", "full_page_writes=off", "-c", "max_connections=200"},
+              log, /*die_with_parent=*/true);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
     while (std::chrono::steady_clock::now() < deadline) {
       try {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "server/service/sqlite_database.h"
+#include "service/job_store_backends.h"
 #include "service/temp_dir.h"
 
 namespace luxbound::service {
@@ -66,6 +67,23 @@ TEST(SqliteJobStore, ASecondStoreOnTheSameDirectoryIsRefused) {
   EXPECT_THAT(second.status().message(), HasSubstr("in use by another luxbound-server"));
 }
 
+// The file's exclusive lock proves that whoever held the leases in it is gone: after a
+// reopening they are expired at once, without waiting for their expiry.
+TEST(SqliteJobStore, ReopeningExpiresTheLeasesOfTheServerBefore) {
+  testing::TempDir dir;
+  std::string id;
+  {
+    auto store = open_store(dir);
+    id = create(*store, "a");
+    ASSERT_TRUE(store->claim_next(kT0, "dead", kT0 + absl::Hours(1)).ok());
+    EXPECT_TRUE(store->requeue_expired(kT0, 3)->requeued.empty());  // still leased
+  }
+  auto store = open_store(dir);
+  absl::StatusOr<Recovery> recovery = store->requeue_expired(kT0, 3);
+  ASSERT_TRUE(recovery.ok()) << recovery.status();
+  EXPECT_THAT(recovery->requeued, ElementsAre(id));
+}
+
 // A version 1 database (before job_data.solution) keeps working: the column is added, and
 // the jobs that finished before have no solution.
 TEST(SqliteJobStore, AVersion1DatabaseGainsTheSolutionColumn) {
@@ -75,12 +93,12 @@ TEST(SqliteJobStore, AVersion1DatabaseGainsTheSolutionColumn) {
     auto store = open_store(dir);
     old_job = create(*store, "a");
     new_job_id = create(*store, "b");
-    ASSERT_TRUE(store->claim_next(kT0).ok());
+    ASSERT_TRUE(testing::claim(*store, kT0).ok());
     JobOutcome outcome;
     outcome.result = "result a";
     outcome.solution = "solution a";
     outcome.end_time = kT0;
-    ASSERT_TRUE(store->finish(old_job, outcome).ok());
+    ASSERT_TRUE(testing::finish_run(*store, old_job, outcome).ok());
     absl::StatusOr<std::string> solution = store->get_solution(old_job);
     ASSERT_TRUE(solution.ok()) << solution.status();
     EXPECT_EQ(*solution, "solution a");
@@ -99,11 +117,11 @@ TEST(SqliteJobStore, AVersion1DatabaseGainsTheSolutionColumn) {
   EXPECT_EQ(store->get_solution(old_job).status().code(), absl::StatusCode::kFailedPrecondition);
   EXPECT_EQ(store->get_solution(new_job_id).status().code(),
             absl::StatusCode::kFailedPrecondition);  // still QUEUED
-  ASSERT_TRUE(store->claim_next(kT0).ok());
+  ASSERT_TRUE(testing::claim(*store, kT0).ok());
   JobOutcome outcome;
   outcome.solution = "solution b";
   outcome.end_time = kT0;
-  ASSERT_TRUE(store->finish(new_job_id, outcome).ok());
+  ASSERT_TRUE(testing::finish_run(*store, new_job_id, outcome).ok());
   absl::StatusOr<std::string> solution = store->get_solution(new_job_id);
   ASSERT_TRUE(solution.ok()) << solution.status();
   EXPECT_EQ(*solution, "solution b");

@@ -57,7 +57,8 @@ std::string sample_store(const testing::TempDir& dir) {
       EXPECT_TRUE((*store)->create(job).ok());
     }
     for (int i = 0; i < 3; ++i) {
-      absl::StatusOr<std::optional<ClaimedJob>> claimed = (*store)->claim_next(absl::Now());
+      absl::StatusOr<std::optional<ClaimedJob>> claimed =
+          (*store)->claim_next(absl::Now(), "test", absl::Now() + absl::Seconds(30));
       if (!claimed.ok() || !claimed->has_value()) {
         ADD_FAILURE() << "nothing to claim";
         return "";
@@ -65,7 +66,7 @@ std::string sample_store(const testing::TempDir& dir) {
       JobOutcome outcome;
       outcome.result = std::string(6000, 'r');
       outcome.end_time = absl::Now();
-      EXPECT_TRUE((*store)->finish((*claimed)->job.id, outcome).ok());
+      EXPECT_TRUE((*store)->finish((*claimed)->job.id, (*claimed)->lease(), outcome).ok());
     }
   }
   return read_all(store_file(dir));

@@ -86,7 +86,8 @@ TEST(StoreWriteMonitor, ErrorsOtherThanUnavailableSayNothingAboutTheDisk) {
   StoreWriteMonitor monitor(store.get(), absl::ZeroDuration());
   JobOutcome outcome;
   outcome.end_time = absl::Now();
-  EXPECT_EQ(monitor.finish("0123456789abcdef", outcome).code(), absl::StatusCode::kNotFound);
+  EXPECT_EQ(monitor.finish("0123456789abcdef", RunLease{"r", 1}, outcome).code(),
+            absl::StatusCode::kNotFound);
   EXPECT_TRUE(monitor.writable());
 }
 
