@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
-#include "client/demo_scene.h"
+#include "server/api/demo_scene.h"
 #include "service/grpc_test_client.h"
 #include "service/postgres_test_server.h"
 #include "service/server_process.h"
@@ -131,7 +131,7 @@ TEST_F(ReplicasE2e, AKilledReplicasJobIsFinishedByAnotherAndEveryJobEndsOnce) {
   }
   // A long deterministic job (an element budget, no time budget decides): its replica is
   // busy with it (one worker each) while the tiny jobs run on the other two.
-  const luxbound::v1::Scene office = client::demo_office_scene();
+  const luxbound::v1::Scene office = api::demo_office_scene();
   const luxbound::v1::Targets office_targets = testing::demo_targets(kLongJobElements);
   Job killed_job;
   ASSERT_TRUE(testing::submit(*stubs[0], office, office_targets, &killed_job, "long").ok());
