@@ -1,8 +1,8 @@
 # luxbound-server, secure by default: TLS with the Secret luxbound-tls (tls.crt, tls.key,
 # ca.crt) and bearer tokens from the Secret luxbound-tokens (key `tokens`); the pod does not
-# start until both exist (deploy/README.md shows how to make them). Exactly one replica: the SQLite job store lives on a ReadWriteOnce
-# volume and must have a single writer. Scaling out needs the PostgreSQL job store (future
-# work, see deploy/README.md).
+# start until both exist (deploy/README.md shows how to make them). Exactly one replica: the
+# SQLite job store lives on a ReadWriteOnce volume and must have a single writer. Several
+# replicas: ../k8s-replicas (the PostgreSQL job store).
 apiVersion: apps/v1
 kind: Deployment
 metadata:

@@ -102,7 +102,8 @@ absl::StatusOr<LeaseRenewal> StoreWriteMonitor::renew_lease(
     std::string_view id, const RunLease& run, absl::Time lease_expiry,
     const std::optional<luxbound::v1::JobProgress>& progress) {
   absl::StatusOr<LeaseRenewal> renewal = store_->renew_lease(id, run, lease_expiry, progress);
-  record(renewal.status());
+  // A lease no longer held changed nothing: it proves nothing about the disk.
+  if (!renewal.ok() || renewal->held) record(renewal.status());
   return renewal;
 }
 
@@ -140,7 +141,11 @@ absl::StatusOr<int64_t> StoreWriteMonitor::remove_finished_before(absl::Time cut
 absl::StatusOr<Recovery> StoreWriteMonitor::requeue_expired(absl::Time now,
                                                             int max_crash_requeues) {
   absl::StatusOr<Recovery> recovery = store_->requeue_expired(now, max_crash_requeues);
-  record(recovery.status());
+  // A sweep that found nothing wrote nothing (it runs every heartbeat, also on a full disk).
+  if (!recovery.ok() || !recovery->requeued.empty() || !recovery->cancelled.empty() ||
+      !recovery->failed.empty()) {
+    record(recovery.status());
+  }
   return recovery;
 }
 

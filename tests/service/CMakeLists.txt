@@ -9,6 +9,7 @@ function(luxbound_service_test name src)
 endfunction()
 
 luxbound_service_test(sqlite_job_store_test sqlite_job_store_test.cpp)
+luxbound_service_test(database_url_test database_url_test.cpp)
 
 # The store behaviour suite against SQLite and PostgreSQL. Each test process starts its own
 # PostgreSQL (postgres_test_server.h, about 1 s), so the PostgreSQL cases run in one process

@@ -137,6 +137,35 @@ TEST_F(PostgresJobStoreTest, TheSchemaVersionIsRecordedAndANewerOneRefused) {
   EXPECT_THAT(store.status().message(), HasSubstr("schema version 99 is newer"));
 }
 
+// A version 1 database (before leases) gains the lease columns; a job it left RUNNING has no
+// lease, so any replica re-queues it at once.
+TEST_F(PostgresJobStoreTest, AVersion1DatabaseGainsLeases) {
+  std::string id;
+  {
+    auto store = open_store();
+    id = store->create(new_job("a"))->job.id;
+    ASSERT_TRUE(testing::claim(*store, kT0).ok());
+  }
+  {
+    pqxx::connection c(backend_->url());
+    pqxx::work w(c);
+    w.exec("ALTER TABLE luxbound_jobs DROP COLUMN lease_replica, DROP COLUMN lease_expiry_us");
+    w.exec("UPDATE luxbound_schema SET version = 1");
+    w.commit();
+  }
+  auto store = open_store();
+  absl::StatusOr<JobRecord> job = store->get(id);
+  ASSERT_TRUE(job.ok()) << job.status();
+  EXPECT_EQ(job->state, Job::RUNNING);
+  EXPECT_FALSE(job->lease_expiry.has_value());
+  absl::StatusOr<Recovery> recovery = store->requeue_expired(kT0, 3);
+  ASSERT_TRUE(recovery.ok()) << recovery.status();
+  EXPECT_THAT(recovery->requeued, ::testing::ElementsAre(id));
+  pqxx::connection c(backend_->url());
+  pqxx::work w(c);
+  EXPECT_EQ(w.exec1("SELECT version FROM luxbound_schema")[0].as<int>(), 2);
+}
+
 TEST_F(PostgresJobStoreTest, ValuesAboveTheLimitAreRefusedOrFailTheJob) {
   auto store = open_store();
   store->set_max_value_bytes_for_testing(1000);

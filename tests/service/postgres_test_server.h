@@ -142,11 +142,24 @@ class PostgresTestServer {
       return false;
     }
     // No durability needed for tests: fsync off makes a commit cost no disk flush.
-    postmaster_ =
-        spawn({(bindir_ / "postgres").string(), "-D", data, "-k", dir_.string(), "-p",
-               std::to_string(kPort), "-c", "listen_addresses=", "-c", "fsync=off", "-c",
-               "synchronous_commit=off", "-c", "full_page_writes=off", "-c", "max_connections=200"},
-              log, /*die_with_parent=*/true);
+    // LUXBOUND_PG_DURABLE=1 keeps PostgreSQL's defaults (for measurements).
+    std::vector<std::string> args = {(bindir_ / "postgres").string(),
+                                     "-D",
+                                     data,
+                                     "-k",
+                                     dir_.string(),
+                                     "-p",
+                                     std::to_string(kPort),
+                                     "-c",
+                                     "listen_addresses=",
+                                     "-c",
+                                     "max_connections=200"};
+    if (std::getenv("LUXBOUND_PG_DURABLE") == nullptr) {
+      for (const char* setting : {"fsync=off", "synchronous_commit=off", "full_page_writes=off"}) {
+        args.insert(args.end(), {"-c", setting});
+      }
+    }
+    postmaster_ = spawn(args, log, /*die_with_parent=*/true);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
     while (std::chrono::steady_clock::now() < deadline) {
       try {

@@ -15,6 +15,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "server/api/demo_scene.h"
+#include "service/client_load.h"
 #include "service/grpc_test_client.h"
 #include "service/postgres_test_server.h"
 #include "service/server_process.h"
@@ -247,6 +248,46 @@ TEST_F(ReplicasE2e, AKilledReplicasJobIsFinishedByAnotherAndEveryJobEndsOnce) {
             << " s); cancel through the other replica took " << cancel_seconds
             << " s; its watch saw " << remote_events.size() << " events, " << rounds.size()
             << " progress rounds\n";
+}
+
+// Not run by ctest (DISABLED_): the throughput table of server/service/README.md. For 1, 2 and
+// 3 replicas, each on a fresh database: 12 clients in all, spread evenly over the replicas,
+// each submitting 10 tiny jobs through its replica and watching them to their end.
+TEST_F(ReplicasE2e, DISABLED_ThroughputWithOneTwoAndThreeReplicas) {
+  constexpr int kClients = 12, kJobsPerClient = 10;
+  for (int n = 1; n <= kReplicas; ++n) {
+    store_ = postgres_->uri(postgres_->new_database());
+    std::vector<std::unique_ptr<ServerProcess>> servers;
+    for (int r = 0; r < n; ++r) {
+      servers.push_back(start(r));
+      ASSERT_NE(servers.back(), nullptr);
+    }
+    std::vector<testing::LoadResult> loads(n);
+    std::vector<std::thread> threads;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int r = 0; r < n; ++r) {
+      threads.emplace_back([&, r] {
+        loads[r] = testing::run_clients(servers[r]->address(), kClients / n, kJobsPerClient,
+                                        testing::tiny_scene(), testing::loose_targets());
+      });
+    }
+    for (std::thread& t : threads) t.join();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    int succeeded = 0;
+    std::vector<double> submits;
+    for (const testing::LoadResult& load : loads) {
+      EXPECT_TRUE(load.failures.empty());
+      succeeded += load.succeeded;
+      submits.insert(submits.end(), load.submit_seconds.begin(), load.submit_seconds.end());
+    }
+    EXPECT_EQ(succeeded, kClients * kJobsPerClient);
+    std::printf(
+        "replicas %d: %d tiny jobs in %.2f s = %.0f jobs/s; SubmitJob median %.1f ms, p99 %.1f "
+        "ms\n",
+        n, succeeded, seconds, succeeded / seconds, 1e3 * testing::percentile(submits, 0.5),
+        1e3 * testing::percentile(submits, 0.99));
+  }
 }
 
 }  // namespace

@@ -91,6 +91,26 @@ TEST(StoreWriteMonitor, ErrorsOtherThanUnavailableSayNothingAboutTheDisk) {
   EXPECT_TRUE(monitor.writable());
 }
 
+// The heartbeat thread sweeps expired leases every second and renews leases that may be
+// lost: a sweep that finds nothing and a renewal of a lease not held write nothing, so on a
+// full disk they must not make the store look writable again.
+TEST(StoreWriteMonitor, SweepsAndRenewalsThatWriteNothingSayNothingAboutTheDisk) {
+  testing::TempDir dir;
+  auto store = open_store(dir);
+  ASSERT_NE(store, nullptr);
+  StoreWriteMonitor monitor(store.get(), absl::ZeroDuration());
+  ASSERT_TRUE(store->limit_growth_for_testing(0).ok());
+  EXPECT_FALSE(monitor.create(big_job("during")).ok());
+  ASSERT_FALSE(monitor.writable());
+  absl::StatusOr<Recovery> swept = monitor.requeue_expired(absl::Now(), 3);
+  ASSERT_TRUE(swept.ok()) << swept.status();
+  absl::StatusOr<LeaseRenewal> renewal =
+      monitor.renew_lease("0123456789abcdef", RunLease{"r", 1}, absl::Now(), std::nullopt);
+  ASSERT_TRUE(renewal.ok()) << renewal.status();
+  EXPECT_FALSE(renewal->held);
+  EXPECT_FALSE(monitor.writable());
+}
+
 // With a probe interval the monitor notices by itself that space came back.
 TEST(StoreWriteMonitor, TheProberNoticesThatTheStoreCanWriteAgain) {
   testing::TempDir dir;
