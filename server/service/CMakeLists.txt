@@ -19,6 +19,7 @@ add_library(luxbound_service STATIC
   job_id.cpp
   job_proto.cpp
   job_runner.cpp
+  job_store_status.cpp
   lease_keeper.cpp
   lighting_analysis_service.cpp
   logging.cpp

@@ -7,6 +7,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "server/service/job_id.h"
+#include "server/service/job_store_status.h"
 
 namespace luxbound::service {
 namespace {
@@ -118,21 +119,6 @@ absl::StatusOr<JobRecord> read_record(const pqxx::row& row) {
   if (!row[17].is_null()) r.lease_replica = row[17].c_str();
   r.lease_expiry = optional_time(row[18]);
   return r;
-}
-
-absl::Status wrong_state(std::string_view id, JobState state, std::string_view needed) {
-  return absl::FailedPreconditionError(
-      absl::StrCat(job_name(id), " is ", state_text(state), "; ", std::string(needed)));
-}
-
-// Why `run` may not change `job` (its lease expired and the job moved on).
-absl::Status lease_lost(const JobRecord& job, const RunLease& run) {
-  if (job.state != Job::RUNNING) {
-    return wrong_state(job.id, job.state, "only its RUNNING run can end it");
-  }
-  return absl::FailedPreconditionError(absl::StrCat(
-      job_name(job.id), " is RUNNING as attempt ", job.attempts, " on ", job.lease_replica,
-      ", not as attempt ", run.attempt, " on ", run.replica, " (that run's lease expired)"));
 }
 
 absl::StatusOr<JobRecord> get_in(pqxx::work& w, const std::string& id) {
@@ -362,22 +348,11 @@ absl::StatusOr<std::optional<std::string>> PostgresJobStore::succeeded_job_data(
 }
 
 absl::StatusOr<std::string> PostgresJobStore::get_result(std::string_view id) {
-  absl::StatusOr<std::optional<std::string>> result =
-      succeeded_job_data(id, "result", "a result exists once it has SUCCEEDED");
-  if (!result.ok()) return result.status();
-  return result->value_or(std::string());
+  return result_of(succeeded_job_data(id, "result", "a result exists once it has SUCCEEDED"));
 }
 
 absl::StatusOr<std::string> PostgresJobStore::get_solution(std::string_view id) {
-  absl::StatusOr<std::optional<std::string>> solution =
-      succeeded_job_data(id, "solution", "maps exist once it has SUCCEEDED");
-  if (!solution.ok()) return solution.status();
-  if (!solution->has_value()) {
-    return absl::FailedPreconditionError(
-        absl::StrCat(job_name(id),
-                     " has no stored solution (it finished before maps existed); submit it again"));
-  }
-  return **solution;
+  return solution_of(id, succeeded_job_data(id, "solution", "maps exist once it has SUCCEEDED"));
 }
 
 absl::StatusOr<JobPage> PostgresJobStore::list(const ListQuery& query) {

@@ -10,6 +10,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "server/service/job_id.h"
+#include "server/service/job_store_status.h"
 #include "server/service/store_integrity.h"
 
 namespace luxbound::service {
@@ -111,21 +112,6 @@ absl::StatusOr<JobRecord> read_record(const SqliteStatement& row) {
   r.lease_replica = row.column_bytes(17);
   r.lease_expiry = optional_time(row, 18);
   return r;
-}
-
-absl::Status wrong_state(std::string_view id, JobState state, std::string_view needed) {
-  return absl::FailedPreconditionError(
-      absl::StrCat(job_name(id), " is ", state_text(state), "; ", std::string(needed)));
-}
-
-// Why `run` may not change `job` (its lease expired and the job moved on).
-absl::Status lease_lost(const JobRecord& job, const RunLease& run) {
-  if (job.state != Job::RUNNING) {
-    return wrong_state(job.id, job.state, "only its RUNNING run can end it");
-  }
-  return absl::FailedPreconditionError(absl::StrCat(
-      job_name(job.id), " is RUNNING as attempt ", job.attempts, " on ", job.lease_replica,
-      ", not as attempt ", run.attempt, " on ", run.replica, " (that run's lease expired)"));
 }
 
 // The one-server guard is the database file's own lock: locking_mode=EXCLUSIVE, taken at
@@ -470,22 +456,11 @@ absl::StatusOr<std::optional<std::string>> SqliteJobStore::succeeded_job_data(
 }
 
 absl::StatusOr<std::string> SqliteJobStore::get_result(std::string_view id) {
-  absl::StatusOr<std::optional<std::string>> result =
-      succeeded_job_data(id, "result", "a result exists once it has SUCCEEDED");
-  if (!result.ok()) return result.status();
-  return result->value_or(std::string());
+  return result_of(succeeded_job_data(id, "result", "a result exists once it has SUCCEEDED"));
 }
 
 absl::StatusOr<std::string> SqliteJobStore::get_solution(std::string_view id) {
-  absl::StatusOr<std::optional<std::string>> solution =
-      succeeded_job_data(id, "solution", "maps exist once it has SUCCEEDED");
-  if (!solution.ok()) return solution.status();
-  if (!solution->has_value()) {
-    return absl::FailedPreconditionError(
-        absl::StrCat(job_name(id),
-                     " has no stored solution (it finished before maps existed); submit it again"));
-  }
-  return **solution;
+  return solution_of(id, succeeded_job_data(id, "solution", "maps exist once it has SUCCEEDED"));
 }
 
 absl::StatusOr<JobPage> SqliteJobStore::list(const ListQuery& query) {
