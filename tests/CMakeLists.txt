@@ -53,6 +53,7 @@ add_subdirectory(render)
 add_subdirectory(api)
 add_subdirectory(client)
 add_subdirectory(service)
+add_subdirectory(deploy)
 
 # The solver against the shared reference scenes (reads them through the API model, server/api).
 add_executable(cornell_reference_test engine/solve/cornell_reference_test.cpp)
