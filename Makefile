@@ -86,7 +86,8 @@ SANITIZE_SWEEP_PAIRS ?= 10000
 # the gcc tree and about 9 minutes here; the engine's form factor is in the other tests of its
 # file. The solver's tests for the residual scheme (their /residual instances) take 10-20 times
 # their gcc time here (the Cornell one over 5 minutes); residual_scheme_test runs that scheme
-# under the sanitizers instead.
+# under the sanitizers instead. The PostgreSQL tests (label postgresql) run real servers,
+# which this tree does not build.
 SANITIZE_EXCLUDE := _NOT_BUILT|PointFormFactor.MatchesCubatureAtRandomConfigurations|/residual$(SANITIZE_LEFT_OUT)
 
 fuzz-configure: deps
@@ -102,7 +103,7 @@ fuzz: fuzz-configure
 sanitize: fuzz-configure
 	cmake --build $(FUZZ_DIR) -j $(JOBS) --target $(SANITIZE_TARGET)
 	cd $(FUZZ_DIR) && LUXBOUND_SWEEP_PAIRS=$(SANITIZE_SWEEP_PAIRS) \
-	  ctest --output-on-failure -j $(JOBS) -E '$(SANITIZE_EXCLUDE)'
+	  ctest --output-on-failure -j $(JOBS) -E '$(SANITIZE_EXCLUDE)' -LE postgresql
 
 clean:
 	rm -rf $(BUILD_DIR) $(BENCH_DIR) $(FUZZ_DIR)
