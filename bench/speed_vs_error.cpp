@@ -35,7 +35,6 @@
 #include "luxbound/form_factor.h"
 #include "luxbound/polygon.h"
 #include "luxbound/solve.h"
-#include "server/api/demo_scene.h"
 #include "server/api/scene_conversion.h"
 #include "server/api/scene_json.h"
 
@@ -316,8 +315,16 @@ std::vector<GridPoint> grid_points(const CalculationGrid& g) {
   return out;
 }
 
+// The demo office as it was before its photometric luminaires (scenes/lambertian-office.json:
+// four diffuse ceiling panels), kept so that this table's rows stay comparable over time.
 bool add_demo(std::vector<Variant>& out) {
-  auto scene = api::to_engine_scene(api::demo_office_scene());
+  const absl::StatusOr<v1::Scene> file =
+      api::scene_from_file(LUXBOUND_SOURCE_DIR "/scenes/lambertian-office.json");
+  if (!file.ok()) {
+    std::cerr << "demo office: skipped: " << file.status() << "\n";
+    return false;
+  }
+  auto scene = api::to_engine_scene(*file);
   if (!scene.ok()) {
     std::cerr << "demo office: skipped: " << scene.status() << "\n";
     return false;

@@ -11,8 +11,9 @@ find_package(CLI11 CONFIG REQUIRED)
 add_library(luxbound_cli STATIC
   criterion_names.cpp
   range_format.cpp
-  office_verdict.cpp
+  text_table.cpp
   solve_summary.cpp
+  lighting_report_text.cpp
   target_flags.cpp
   scene_source.cpp
   photometry_files.cpp

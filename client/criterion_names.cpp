@@ -27,8 +27,4 @@ std::string criterion_name(Criterion criterion) {
   return "unknown";
 }
 
-bool criterion_is_guaranteed(Criterion criterion) {
-  return criterion != Criterion::kHanrahan && criterion != Criterion::kLischinskiSampled;
-}
-
 }  // namespace luxbound::client

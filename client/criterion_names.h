@@ -31,8 +31,4 @@ std::optional<luxbound::v1::Criterion> criterion_from_name(std::string_view name
 // The command-line name of an engine criterion, e.g. "exhaustive".
 std::string criterion_name(luxbound::Criterion criterion);
 
-// Whether the criterion's ranges are guaranteed bounds (false for the baselines hanrahan and
-// lischinski, whose ranges are estimates).
-bool criterion_is_guaranteed(luxbound::Criterion criterion);
-
 }  // namespace luxbound::client

@@ -6,6 +6,7 @@
 
 #include "CLI/CLI.hpp"
 #include "client/exit_codes.h"
+#include "client/lighting_report_text.h"
 #include "client/result_csv.h"
 #include "client/solve_summary.h"
 #include "luxbound/v1/service.grpc.pb.h"
@@ -81,7 +82,7 @@ void print_table(const v1::Job& job, const v1::SolveResult& result, std::ostream
   const SolveResult engine_result = api::from_proto_result(result);
   out << "job " << job.name() << "\n";
   print_solve_summary(context, engine_result, out);
-  print_office_verdict(context.criterion, engine_result, out);
+  print_lighting_report(result, out);
 }
 
 }  // namespace
@@ -89,8 +90,8 @@ void print_table(const v1::Job& job, const v1::SolveResult& result, std::ostream
 CLI::App* add_result_subcommand(CLI::App& app, ResultCommandOptions& options) {
   CLI::App* result = app.add_subcommand(
       "result",
-      "Print the result of a SUCCEEDED job: table (the summary `solve` prints, with the EN "
-      "12464-1 office verdict when the result has the demo's work-plane grid \"workplane\"), "
+      "Print the result of a SUCCEEDED job: table (the summary `solve` prints, with the "
+      "luminaires as read and the EN 12464-1 verdict when the scene names its areas), "
       "json (the luxbound.v1.SolveResult JSON that `solve --out` writes) or csv (a row per "
       "point, grid cell, grid and surface quantity).");
   result->footer(

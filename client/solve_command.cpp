@@ -7,10 +7,12 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "client/lighting_report_text.h"
 #include "client/solve_summary.h"
 #include "client/text_file.h"
 #include "luxbound/solve.h"
 #include "server/api/field_violation.h"
+#include "server/api/lighting_report.h"
 #include "server/api/result_conversion.h"
 #include "server/api/scene_conversion.h"
 #include "server/api/scene_json.h"
@@ -42,8 +44,9 @@ CLI::App* add_solve_subcommand(CLI::App& app, SolveCommandOptions& options) {
                                          "(proto/luxbound/v1/scene.proto)");
   CLI::Option* demo = solve->add_flag(
       "--demo", options.scene.demo,
-      "solve the built-in demo office instead: 6 m x 4 m x 3 m, four ceiling panels, a desk "
-      "and a 12 x 7 work-plane grid at 0.8 m, with the EN 12464-1 office verdict");
+      "solve the built-in demo office instead: 6 m x 4 m x 3 m, six photometric recessed "
+      "panels, a desk, a 12 x 7 work-plane grid at 0.8 m and its surrounding band, with the "
+      "EN 12464-1 verdict on maintained values");
   scene->excludes(demo);
   solve
       ->add_option("--dump-scene", options.dump_scene_path,
@@ -127,9 +130,12 @@ int run_solve_command(const SolveCommandOptions& options, std::ostream& out, std
     return kExitError;
   }
 
+  v1::SolveResult proto_result = api::to_proto_result(*result);
+  api::add_lighting_report(scene, *engine_scene, criterion_is_guaranteed(targets->criterion),
+                           proto_result);
   int exit_code = kExitOk;
   if (!options.out_path.empty()) {
-    const std::string json = api::result_to_json(api::to_proto_result(*result));
+    const std::string json = api::result_to_json(proto_result);
     absl::Status s = json.empty() ? absl::InternalError("cannot print the result as JSON")
                                   : write_text_file(options.out_path, json);
     if (!s.ok()) {
@@ -138,12 +144,7 @@ int run_solve_command(const SolveCommandOptions& options, std::ostream& out, std
     }
   }
   print_solve_summary(*engine_scene, *targets, *result, out);
-  if (!engine_scene->luminaires.empty()) {
-    out << "maintained values: the luminaires' output is scaled by the maintenance factor "
-        << engine_scene->maintenance_factor << "\n";
-  }
-  if (options.scene.demo || !engine_scene->luminaires.empty())
-    print_office_verdict(targets->criterion, *result, out);
+  print_lighting_report(proto_result, out);
   if (exit_code == kExitOk && !options.out_path.empty()) {
     out << "result written to " << options.out_path << "\n";
   }

@@ -12,10 +12,8 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "client/criterion_names.h"
-#include "client/office_verdict.h"
 #include "client/range_format.h"
-#include "luxbound/photometry/photometry.h"
-#include "server/api/demo_scene.h"
+#include "client/text_table.h"
 #include "server/api/text_escape.h"
 
 namespace luxbound::client {
@@ -37,40 +35,6 @@ std::string u0(const Range& r) { return format_range(uniformity(r)); }
 std::string plural(int64_t n, const char* one, const char* many) {
   return absl::StrCat(n, " ", n == 1 ? one : many);
 }
-
-// Columns padded to their widest cell, counting UTF-8 code points (the ranges' en dash).
-class TextTable {
- public:
-  explicit TextTable(std::vector<std::string> header) { rows_.push_back(std::move(header)); }
-  // Cells hold ids from the scene: their control characters are escaped.
-  void add(std::vector<std::string> row) {
-    for (std::string& cell : row) cell = api::escape_control_characters(cell);
-    rows_.push_back(std::move(row));
-  }
-
-  void print(std::ostream& out) const {
-    std::vector<size_t> widths;
-    for (const auto& row : rows_) {
-      widths.resize(std::max(widths.size(), row.size()), 0);
-      for (size_t c = 0; c < row.size(); ++c) widths[c] = std::max(widths[c], length(row[c]));
-    }
-    for (const auto& row : rows_) {
-      std::string line = "  ";
-      for (size_t c = 0; c < row.size(); ++c) {
-        line += row[c];
-        if (c + 1 < row.size()) line.append(widths[c] - length(row[c]) + 2, ' ');
-      }
-      out << line << "\n";
-    }
-  }
-
- private:
-  static size_t length(std::string_view s) {
-    return static_cast<size_t>(
-        std::count_if(s.begin(), s.end(), [](char ch) { return (ch & 0xC0) != 0x80; }));
-  }
-  std::vector<std::vector<std::string>> rows_;
-};
 
 std::string describe_targets(const SummaryContext& targets) {
   std::vector<std::string> parts;
@@ -171,22 +135,6 @@ std::optional<Worst> find_worst(const Scene* scene, const SolveResult& result,
   return worst;
 }
 
-// What each luminaire's file was read as, so that users see it was read as meant.
-void print_luminaires(const Scene& scene, std::ostream& out) {
-  out << "luminaires (POINT model; as placed: multiplier and TILT factor applied, maintenance "
-         "factor "
-      << absl::StrFormat("%.3g", scene.maintenance_factor) << " not):\n";
-  TextTable table({"luminaire", "flux lm", "max cd", "beam C0-C180", "beam C90-C270"});
-  for (const Luminaire& l : scene.luminaires) {
-    const photometry::PhotometricSummary p = photometry::summarize(*l.distribution);
-    table.add({l.id, absl::StrFormat("%.0f", p.flux_lm * l.multiplier),
-               absl::StrFormat("%.0f", p.max_intensity_cd * l.multiplier),
-               absl::StrFormat("%.1f deg", p.beam_angle_deg),
-               absl::StrFormat("%.1f deg", p.beam_angle_90_deg)});
-  }
-  table.print(out);
-}
-
 }  // namespace
 
 void print_solve_summary(const SummaryContext& context, const SolveResult& result,
@@ -213,7 +161,6 @@ void print_solve_summary(const SummaryContext& context, const SolveResult& resul
       criterion_name(context.criterion), st.seconds_total < 10 ? 2 : 1, st.seconds_total,
       st.elements, st.links, rounds, st.form_factor_evaluations,
       context.from_server ? " of the server" : "", st.peak_memory_bytes / 1048576.0);
-  if (scene != nullptr && !scene->luminaires.empty()) print_luminaires(*scene, out);
   if (criterion_is_guaranteed(context.criterion)) {
     out << "ranges are guaranteed: the exact value lies inside every lo\u2013hi range (rounded "
            "outward)\n";
@@ -311,20 +258,6 @@ void print_solve_summary(const Scene& scene, const Targets& targets, const Solve
   context.max_width_lux = targets.max_width_lux;
   context.max_relative_width = targets.max_relative_width;
   print_solve_summary(context, result, out);
-}
-
-void print_office_verdict(Criterion criterion, const SolveResult& result, std::ostream& out) {
-  for (const GridResult& grid : result.grids) {
-    if (grid.id != api::kDemoWorkplaneId) continue;
-    const OfficeVerdict verdict = office_verdict(grid);
-    const std::string_view certainty =
-        criterion_is_guaranteed(criterion)
-            ? (verdict.verdict == Verdict::kUndecided ? "" : " guaranteed")
-            : " (estimated: baseline criterion, not guaranteed)";
-    out << "EN 12464-1 office (work plane \"" << api::escape_control_characters(grid.id)
-        << "\": E_avg >= " << kOfficeMinAverageLux << " lx, U0 >= " << kOfficeMinUniformity
-        << "): " << verdict_name(verdict.verdict) << certainty << "\n  " << verdict.reason << "\n";
-  }
 }
 
 bool range_meets_targets(const Range& range, std::optional<double> max_width_lux,

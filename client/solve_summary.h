@@ -37,12 +37,6 @@ void print_solve_summary(const SummaryContext& context, const luxbound::SolveRes
 void print_solve_summary(const luxbound::Scene& scene, const luxbound::Targets& targets,
                          const luxbound::SolveResult& result, std::ostream& out);
 
-// The EN 12464-1 office verdict (client/office_verdict.h) of the result's grid
-// api::kDemoWorkplaneId, if it has one: PASS or FAIL "guaranteed", or UNDECIDED; "estimated" for
-// the baseline criteria.
-void print_office_verdict(luxbound::Criterion criterion, const luxbound::SolveResult& result,
-                          std::ostream& out);
-
 // Whether `range` meets the targets as the engine decides it (with neither target, the
 // engine's default relative width 0.1 applies, as in server/engine/src/solve/solver.cpp).
 bool range_meets_targets(const luxbound::Range& range, std::optional<double> max_width_lux,

@@ -1,11 +1,20 @@
 #include "server/api/field_violation.h"
 
 #include <charconv>
+#include <cmath>
 #include <string_view>
 
 #include "absl/strings/str_cat.h"
 
 namespace luxbound::api {
+
+std::string json_number(double v) {
+  if (std::isnan(v)) return "NaN";
+  if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
+  char buf[32];
+  const auto result = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, result.ptr);
+}
 
 std::string to_string(const FieldViolation& violation) {
   if (violation.field.empty()) return violation.description;

@@ -22,6 +22,10 @@ struct FieldViolation {
   bool operator==(const FieldViolation&) const = default;
 };
 
+// `v` in its shortest round-trip form, with JSON's names for the non-finite values ("NaN",
+// "Infinity", "-Infinity"): what descriptions quote, so that 1.0000001e9 is not "1e+09".
+std::string json_number(double v);
+
 // "field: description" (just the description when the field is empty).
 std::string to_string(const FieldViolation& violation);
 

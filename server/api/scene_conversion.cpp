@@ -9,6 +9,7 @@
 #include "luxbound/photometry/photometry.h"
 #include "luxbound/polygon.h"
 #include "luxbound/vec3.h"
+#include "server/api/lighting_requirements.h"
 #include "server/api/scene_validation.h"
 
 namespace luxbound::api {
@@ -86,8 +87,11 @@ absl::StatusOr<Luminaire> to_engine_luminaire(const v1::Luminaire& in, const std
   // orientation.
   const double tilt = std::acos(std::clamp(-out.aim.z, -1.0, 1.0)) / kDegree;
   out.multiplier = or_default(in.multiplier(), 1.0) * photometry::tilt_factor(*file, tilt);
-  out.model = in.model() == v1::Luminaire::MODEL_AREA ? LuminaireModel::kArea
-                                                      : LuminaireModel::kPoint;
+  // Validation made sure the file emits when a flux is asked for.
+  if (in.flux_lm() > 0)
+    out.multiplier *= in.flux_lm() / photometry::summarize(*file->distribution).flux_lm;
+  out.model =
+      in.model() == v1::Luminaire::MODEL_AREA ? LuminaireModel::kArea : LuminaireModel::kPoint;
   return out;
 }
 
@@ -148,6 +152,7 @@ absl::StatusOr<Targets> to_engine_targets(const v1::Targets& targets, const v1::
   out.outputs.surfaces.assign(outputs.surfaces().begin(), outputs.surfaces().end());
   out.outputs.points.assign(outputs.points().begin(), outputs.points().end());
   out.outputs.grids.assign(outputs.grids().begin(), outputs.grids().end());
+  out.outputs = with_requirement_outputs(std::move(out.outputs), scene);
   return out;
 }
 

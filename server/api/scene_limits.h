@@ -23,6 +23,8 @@ inline constexpr int64_t kMaxLuminaires = 10000;
 // The photometric files of all luminaires together, bytes (each is at most
 // photometry::kMaxFileBytes).
 inline constexpr int64_t kMaxPhotometryBytes = int64_t{64} << 20;
+// Largest flux override of one luminaire, lm (stadium floodlights have about 2e5).
+inline constexpr double kMaxLuminaireFluxLm = 1e9;
 // validate_scene and validate_targets list at most this many violations, then one more that
 // counts the rest, so that a huge bad scene gets a bounded answer.
 inline constexpr int64_t kMaxViolations = 1000;

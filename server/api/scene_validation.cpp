@@ -18,6 +18,7 @@
 #include "luxbound/photometry/photometry.h"
 #include "luxbound/polygon.h"
 #include "luxbound/vec3.h"
+#include "server/api/lighting_requirements.h"
 #include "server/api/scene_limits.h"
 
 namespace luxbound::api {
@@ -47,15 +48,6 @@ class Violations {
   int64_t omitted_ = 0;
 };
 
-// Shortest round-trip form, with the JSON names of the non-finite values.
-std::string num(double v) {
-  if (std::isnan(v)) return "NaN";
-  if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
-  char buf[32];
-  const auto result = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, result.ptr);
-}
-
 std::string quoted(const std::string& s) {
   return absl::StrCat("\"", absl::Utf8SafeCEscape(s), "\"");
 }
@@ -69,7 +61,7 @@ Vec3 unit(const Vec3& v) {
 
 bool check_finite(Violations& out, const std::string& field, double v) {
   if (std::isfinite(v)) return true;
-  out.add(field, absl::StrCat(num(v), " is not a finite number"));
+  out.add(field, absl::StrCat(json_number(v), " is not a finite number"));
   return false;
 }
 
@@ -83,8 +75,8 @@ bool check_finite(Violations& out, const std::string& field, const v1::Vec3& v) 
 bool check_magnitude(Violations& out, const std::string& field, const v1::Vec3& v) {
   const double m = max_abs(to_vec3(v));
   if (m <= kMaxCoordinate) return true;
-  out.add(field, absl::StrCat("has a coordinate of magnitude ", num(m), " m, over the limit of ",
-                              num(kMaxCoordinate), " m"));
+  out.add(field, absl::StrCat("has a coordinate of magnitude ", json_number(m),
+                              " m, over the limit of ", json_number(kMaxCoordinate), " m"));
   return false;
 }
 
@@ -222,24 +214,25 @@ void check_surface(Violations& out, const std::string& path, const v1::Surface& 
   const double reflectance = surface.reflectance();
   if (check_finite(out, path + ".reflectance", reflectance) &&
       !(reflectance >= 0 && reflectance < 1)) {
-    out.add(path + ".reflectance", absl::StrCat(num(reflectance), " is outside [0, 1)"));
+    out.add(path + ".reflectance", absl::StrCat(json_number(reflectance), " is outside [0, 1)"));
   }
   const double exitance = surface.exitance_lm_per_m2();
   if (check_finite(out, path + ".exitance_lm_per_m2", exitance)) {
     if (exitance < 0) {
       out.add(path + ".exitance_lm_per_m2",
-              absl::StrCat(num(exitance), " is negative, must be >= 0"));
+              absl::StrCat(json_number(exitance), " is negative, must be >= 0"));
     } else if (exitance > kMaxExitance) {
       out.add(path + ".exitance_lm_per_m2",
-              absl::StrCat(num(exitance), " lm/m^2 is over the limit of ", num(kMaxExitance),
-                           " lm/m^2"));
+              absl::StrCat(json_number(exitance), " lm/m^2 is over the limit of ",
+                           json_number(kMaxExitance), " lm/m^2"));
     }
   }
   if (!v1::Surface::Role_IsValid(surface.role())) {
     out.add(path + ".role", absl::StrCat(surface.role(), " is not a valid role"));
   } else if (surface.role() == v1::Surface::ROLE_CALCULATION && exitance > 0) {
     out.add(path + ".exitance_lm_per_m2",
-            absl::StrCat(num(exitance), " on a calculation surface, which cannot emit: must be 0"));
+            absl::StrCat(json_number(exitance),
+                         " on a calculation surface, which cannot emit: must be 0"));
   }
 }
 
@@ -318,7 +311,11 @@ void check_photometry(Violations& out, const std::string& path, const v1::Lumina
     case v1::Luminaire::kLdt: {
       const bool ies = l.photometry_case() == v1::Luminaire::kIes;
       const auto parsed = ies ? photometry::parse_ies(l.ies()) : photometry::parse_ldt(l.ldt());
-      if (!parsed.ok()) out.add(path + (ies ? ".ies" : ".ldt"), std::string(parsed.status().message()));
+      if (!parsed.ok()) {
+        out.add(path + (ies ? ".ies" : ".ldt"), std::string(parsed.status().message()));
+      } else if (l.flux_lm() > 0 && !(photometry::summarize(*parsed->distribution).flux_lm > 0)) {
+        out.add(path + ".flux_lm", "the file emits no flux, so it cannot be scaled to a flux");
+      }
       return;
     }
     case v1::Luminaire::kIesFile:
@@ -346,8 +343,10 @@ void check_luminaires(Violations& out, const v1::Scene& scene) {
   for (const v1::Luminaire& l : scene.luminaires())
     bytes += static_cast<int64_t>(l.ies().size() + l.ldt().size());
   if (bytes > kMaxPhotometryBytes) {
-    out.add("luminaires", absl::StrCat("have ", bytes, " bytes of photometric files in all, the "
-                                       "limit is ", kMaxPhotometryBytes));
+    out.add("luminaires", absl::StrCat("have ", bytes,
+                                       " bytes of photometric files in all, the "
+                                       "limit is ",
+                                       kMaxPhotometryBytes));
     return;
   }
   IdRegistry ids;
@@ -368,7 +367,13 @@ void check_luminaires(Violations& out, const v1::Scene& scene) {
     }
     if (check_finite(out, path + ".multiplier", l.multiplier()) && l.multiplier() < 0) {
       out.add(path + ".multiplier",
-              absl::StrCat(num(l.multiplier()), " is negative, must be > 0 (0 means 1)"));
+              absl::StrCat(json_number(l.multiplier()), " is negative, must be > 0 (0 means 1)"));
+    }
+    if (check_finite(out, path + ".flux_lm", l.flux_lm()) &&
+        !(l.flux_lm() >= 0 && l.flux_lm() <= kMaxLuminaireFluxLm)) {
+      out.add(path + ".flux_lm",
+              absl::StrCat(json_number(l.flux_lm()), " is outside [0, ",
+                           json_number(kMaxLuminaireFluxLm), "] (0 keeps the file's)"));
     }
     if (!v1::Luminaire::Model_IsValid(l.model())) {
       out.add(path + ".model", absl::StrCat(l.model(), " is not a valid model"));
@@ -378,7 +383,7 @@ void check_luminaires(Violations& out, const v1::Scene& scene) {
   }
   const double m = scene.maintenance_factor();
   if (check_finite(out, "maintenance_factor", m) && !(m >= 0 && m <= 1)) {
-    out.add("maintenance_factor", absl::StrCat(num(m), " is outside (0, 1] (0 means 1)"));
+    out.add("maintenance_factor", absl::StrCat(json_number(m), " is outside (0, 1] (0 means 1)"));
   }
 }
 
@@ -410,6 +415,9 @@ std::vector<FieldViolation> validate_scene(const v1::Scene& scene) {
   check_surfaces(out, scene);
   check_points_and_grids(out, scene);
   check_luminaires(out, scene);
+  for (FieldViolation& v : validate_requirements(scene)) {
+    out.add(std::move(v.field), std::move(v.description));
+  }
   return std::move(out).take();
 }
 
@@ -418,13 +426,13 @@ std::vector<FieldViolation> validate_targets(const v1::Targets& targets, const v
   if (targets.has_max_width_lux()) {
     const double width = targets.max_width_lux();
     if (check_finite(out, "max_width_lux", width) && !(width > 0)) {
-      out.add("max_width_lux", absl::StrCat(num(width), " is not positive, must be > 0"));
+      out.add("max_width_lux", absl::StrCat(json_number(width), " is not positive, must be > 0"));
     }
   }
   if (targets.has_max_relative_width()) {
     const double width = targets.max_relative_width();
     if (check_finite(out, "max_relative_width", width) && !(width > 0 && width <= 1)) {
-      out.add("max_relative_width", absl::StrCat(num(width), " is outside (0, 1]"));
+      out.add("max_relative_width", absl::StrCat(json_number(width), " is outside (0, 1]"));
     }
   }
   if (!v1::Criterion_IsValid(targets.criterion())) {
@@ -437,7 +445,7 @@ std::vector<FieldViolation> validate_targets(const v1::Targets& targets, const v
   check_budget_count(out, "budget.max_elements", budget.max_elements());
   check_budget_count(out, "budget.max_links", budget.max_links());
   if (check_finite(out, "budget.max_seconds", budget.max_seconds()) && budget.max_seconds() < 0) {
-    out.add("budget.max_seconds", absl::StrCat(num(budget.max_seconds()),
+    out.add("budget.max_seconds", absl::StrCat(json_number(budget.max_seconds()),
                                                " is negative, must be >= 0 (0 means the default)"));
   }
   check_budget_count(out, "budget.max_memory_bytes", budget.max_memory_bytes());

@@ -11,6 +11,7 @@
 #include "absl/time/clock.h"
 #include "luxbound/solve.h"
 #include "server/api/field_violation.h"
+#include "server/api/lighting_report.h"
 #include "server/api/result_conversion.h"
 #include "server/api/scene_conversion.h"
 #include "server/service/eta.h"
@@ -32,6 +33,7 @@ JobProgress::Phase phase_of(const std::string& engine_phase) {
 }
 
 struct EngineInput {
+  luxbound::v1::Scene api_scene;  // for the result's lighting report
   luxbound::Scene scene;
   luxbound::Targets targets;
 };
@@ -50,7 +52,7 @@ absl::StatusOr<EngineInput> engine_input(const JobInput& input) {
   absl::StatusOr<luxbound::Targets> engine_targets =
       api::to_engine_targets(targets, scene, &violations);
   if (!engine_targets.ok()) return engine_targets.status();
-  return EngineInput{*std::move(engine_scene), *std::move(engine_targets)};
+  return EngineInput{std::move(scene), *std::move(engine_scene), *std::move(engine_targets)};
 }
 
 // The engine reports no exceptions, but a scene too large for memory can still throw
@@ -171,7 +173,10 @@ void run_job(ClaimedJob claimed, const JobRunnerContext& context) {
     outcome.progress = record.progress;
     if (result.ok()) {
       outcome.state = Job::SUCCEEDED;
-      outcome.result = api::to_proto_result(*result).SerializeAsString();
+      luxbound::v1::SolveResult proto_result = api::to_proto_result(*result);
+      api::add_lighting_report(input->api_scene, input->scene,
+                               criterion_is_guaranteed(input->targets.criterion), proto_result);
+      outcome.result = proto_result.SerializeAsString();
       outcome.solution = to_stored_solution(result->elements).SerializeAsString();
       log->info("succeeded in {:.3f} s: {} elements, {} links, targets {}", seconds,
                 result->stats.elements, result->stats.links,

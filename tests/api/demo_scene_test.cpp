@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "luxbound/vec3.h"
@@ -16,6 +18,7 @@
 namespace luxbound::api {
 namespace {
 
+using ::testing::ElementsAre;
 using ::testing::IsEmpty;
 using ::testing::SizeIs;
 
@@ -39,26 +42,44 @@ TEST(DemoOfficeScene, ValidatesWithoutViolations) {
   EXPECT_THAT(validate_scene(demo_office_scene()), IsEmpty());
 }
 
-TEST(DemoOfficeScene, HasFourLuminairesAndAnEightyFourPointWorkPlane) {
+TEST(DemoOfficeScene, HasSixPhotometricPanelsATaskAreaAndItsBand) {
   const v1::Scene scene = demo_office_scene();
-  int luminaires = 0;
-  for (const v1::Surface& s : scene.surfaces()) {
-    if (s.exitance_lm_per_m2() > 0) {
-      ++luminaires;
-      EXPECT_EQ(s.reflectance(), 0) << s.id();
-    }
+  for (const v1::Surface& s : scene.surfaces()) EXPECT_EQ(s.exitance_lm_per_m2(), 0) << s.id();
+  ASSERT_EQ(scene.luminaires_size(), 6);
+  std::ifstream file(LUXBOUND_SOURCE_DIR "/scenes/luminaires/recessed-panel.ies", std::ios::binary);
+  const std::string ies((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(ies.empty());
+  for (const v1::Luminaire& l : scene.luminaires()) {
+    EXPECT_EQ(l.ies(), ies) << l.id() << ": not the file byte for byte";
+    EXPECT_EQ(l.flux_lm(), 4000) << l.id();
+    EXPECT_EQ(l.position().z(), 2.99) << l.id();
+    EXPECT_FALSE(l.has_aim()) << l.id();  // the default: straight down
   }
-  EXPECT_EQ(luminaires, 4);
-  ASSERT_EQ(scene.grids_size(), 1);
+  EXPECT_EQ(scene.maintenance_factor(), 0.8);
+  ASSERT_EQ(scene.grids_size(), 5);
   const v1::CalculationGrid& grid = scene.grids(0);
   EXPECT_EQ(grid.id(), kDemoWorkplaneId);
   EXPECT_EQ(grid.count_u() * grid.count_v(), 84u);
   EXPECT_EQ(grid.origin().z(), 0.8);
   EXPECT_EQ(grid.normal().z(), 1);
   EXPECT_EQ(scene.points_size(), 0);
+  // The band fills the 0.5 m margin: its strips and the task area tile the room's plan.
+  double area = 0;
+  for (const v1::CalculationGrid& g : scene.grids()) {
+    area += std::abs(g.edge_u().x() * g.edge_v().y() - g.edge_u().y() * g.edge_v().x());
+    EXPECT_EQ(g.origin().z(), 0.8) << g.id();
+  }
+  EXPECT_NEAR(area, 6 * 4, 1e-12);
+  const v1::LightingRequirements& req = scene.requirements();
+  EXPECT_THAT(req.task_grid_ids(), ElementsAre("workplane"));
+  EXPECT_THAT(req.surrounding_grid_ids(),
+              ElementsAre("band_south", "band_north", "band_west", "band_east"));
+  EXPECT_THAT(req.wall_surface_ids(),
+              ElementsAre("wall_south", "wall_north", "wall_west", "wall_east"));
+  EXPECT_THAT(req.ceiling_surface_ids(), ElementsAre("ceiling"));
 }
 
-TEST(DemoOfficeScene, RoomSidesFaceInwardAndPanelsFaceDown) {
+TEST(DemoOfficeScene, RoomSidesFaceInward) {
   const absl::StatusOr<Scene> scene = to_engine_scene(demo_office_scene());
   ASSERT_TRUE(scene.ok()) << scene.status();
   double room_area = 0;
@@ -75,13 +96,6 @@ TEST(DemoOfficeScene, RoomSidesFaceInwardAndPanelsFaceDown) {
   EXPECT_EQ(find_surface(*scene, "floor")->reflectance, 0.2);
   EXPECT_EQ(find_surface(*scene, "wall_east")->reflectance, 0.5);
   EXPECT_EQ(find_surface(*scene, "ceiling")->reflectance, 0.7);
-  for (const Surface& s : scene->surfaces) {
-    if (s.exitance_lm_per_m2 == 0) continue;
-    ASSERT_THAT(s.polygons, SizeIs(1));
-    EXPECT_NEAR(s.polygons[0].area, 0.36, 1e-12) << s.id;
-    EXPECT_EQ(s.polygons[0].normal.z, -1) << s.id;
-    EXPECT_NEAR(centre(s.polygons[0]).z, 3 - 1e-3, 1e-12) << s.id;
-  }
 }
 
 TEST(DemoOfficeScene, DeskTopFacesUpAndItsUndersideDown) {

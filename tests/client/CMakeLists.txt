@@ -12,7 +12,7 @@ function(luxbound_client_test name src)
 endfunction()
 
 luxbound_client_test(range_format_test range_format_test.cpp luxbound_cli)
-luxbound_client_test(office_verdict_test office_verdict_test.cpp luxbound_cli)
+
 
 # End-to-end: runs the built luxbound binary (the demo solve takes a few seconds).
 add_executable(luxbound_cli_test luxbound_cli_test.cpp)

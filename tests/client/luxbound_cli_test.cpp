@@ -45,10 +45,17 @@ TEST(LuxboundSolve, DemoPrintsTheWorkPlaneAndAVerdictAndWritesTheResult) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_THAT(run.out, HasSubstr("workplane (12 x 7 points): E_min "));
   EXPECT_THAT(run.out, HasSubstr("floor"));
-  EXPECT_THAT(run.out, HasSubstr("worst point: grid workplane cell ("));
-  EXPECT_THAT(run.out, HasSubstr("EN 12464-1 office"));
-  EXPECT_THAT(run.out, AnyOf(HasSubstr("): PASS guaranteed"), HasSubstr("): FAIL guaranteed"),
-                             HasSubstr("): UNDECIDED")));
+  EXPECT_THAT(run.out, HasSubstr("worst point: grid "));
+  EXPECT_THAT(run.out, HasSubstr("  panel_6    POINT  4000 "));  // the flux override
+  EXPECT_THAT(run.out, HasSubstr("maintained values: the luminaires' light is scaled by the "
+                                 "maintenance factor 0.8"));
+  EXPECT_THAT(run.out, AnyOf(HasSubstr("EN 12464-1:2021 on maintained values: PASS guaranteed"),
+                             HasSubstr("EN 12464-1:2021 on maintained values: FAIL guaranteed"),
+                             HasSubstr("EN 12464-1:2021 on maintained values: UNDECIDED")));
+  for (const char* check : {"task E_avg ", "task U0 ", "surrounding E_avg ", "surrounding U0 ",
+                            "walls E_avg ", "walls U0 ", "ceiling E_avg ", "ceiling U0 "}) {
+    EXPECT_THAT(run.out, HasSubstr(std::string("\n  ") + check)) << check;
+  }
   EXPECT_THAT(run.err, HasSubstr("round 0: "));
   EXPECT_THAT(run.err, HasSubstr("of outputs meet the target"));
 
@@ -58,7 +65,11 @@ TEST(LuxboundSolve, DemoPrintsTheWorkPlaneAndAVerdictAndWritesTheResult) {
   ASSERT_TRUE(
       google::protobuf::util::JsonStringToMessage(read_file(result_path), &result, strict).ok());
   std::remove(result_path.c_str());
-  ASSERT_EQ(result.grids_size(), 1);
+  // The task area and the four strips of its surrounding band; the report in the JSON too.
+  ASSERT_EQ(result.grids_size(), 5);
+  EXPECT_EQ(result.luminaires_size(), 6);
+  EXPECT_EQ(result.maintenance_factor(), 0.8);
+  EXPECT_EQ(result.verdict().checks_size(), 8);
   const v1::GridResult& grid = result.grids(0);
   EXPECT_EQ(grid.id(), "workplane");
   ASSERT_EQ(grid.cells_size(), 84);
@@ -69,7 +80,7 @@ TEST(LuxboundSolve, DemoPrintsTheWorkPlaneAndAVerdictAndWritesTheResult) {
     EXPECT_GT(cell.upper(), 0) << "cell " << k;
   }
   EXPECT_LE(grid.e_avg_lux().lower(), grid.e_avg_lux().upper());
-  EXPECT_EQ(result.surfaces_size(), 12);  // every surface is reported
+  EXPECT_EQ(result.surfaces_size(), 8);  // every surface is reported
   EXPECT_GT(result.stats().elements(), 0);
 }
 
@@ -90,7 +101,7 @@ TEST(LuxboundSolve, SolvesTheCornellReferenceScene) {
   EXPECT_THAT(run.out, HasSubstr("scene \"cornell-box-grey\""));
   EXPECT_THAT(run.out, HasSubstr("73 calculation points"));
   EXPECT_THAT(run.out, HasSubstr("worst point: point "));
-  EXPECT_THAT(run.out, Not(HasSubstr("EN 12464-1")));  // the verdict is the demo's
+  EXPECT_THAT(run.out, Not(HasSubstr("EN 12464-1")));  // the scene names no requirements
 }
 
 TEST(LuxboundSolve, SaysWhichBudgetEndedTheSolve) {

@@ -26,7 +26,7 @@ TEST(LuxboundSolvePhotometry, SolvesTheShippedPhotometricOffice) {
   EXPECT_THAT(run.out, HasSubstr("maintenance factor 0.8"));
   // The panel file is absolute photometry; its flux is the bilinear model's integral.
   EXPECT_THAT(run.out, HasSubstr("panel_1"));
-  EXPECT_THAT(run.out, HasSubstr("downlight_desk  1630"));
+  EXPECT_THAT(run.out, HasSubstr("downlight_desk  POINT  1630"));
   EXPECT_THAT(run.out, HasSubstr("ranges are guaranteed"));
 }
 

@@ -237,7 +237,7 @@ TEST_F(ServiceCliTest, SubmitWaitThenResultEqualsTheLocalSolve) {
   EXPECT_THAT(table.out, HasSubstr("  g: E_min "));
   EXPECT_THAT(table.out, HasSubstr("worst point: "));
   EXPECT_THAT(table.out, HasSubstr("targets (width / upper <= 0.5): all met"));
-  EXPECT_THAT(table.out, Not(HasSubstr("EN 12464-1")));  // no work plane "workplane"
+  EXPECT_THAT(table.out, Not(HasSubstr("EN 12464-1")));  // the scene names no requirements
 
   const RunResult csv = run({"result", job, "--format", "csv"});
   ASSERT_EQ(csv.exit_code, 0) << csv.err;
@@ -384,7 +384,7 @@ TEST_F(ServiceCliTest, ListEscapesControlCharactersInSceneNames) {
   EXPECT_THAT(log, Not(HasSubstr("\x1b")));
 }
 
-TEST_F(ServiceCliTest, DemoResultTableEndsWithTheOfficeVerdict) {
+TEST_F(ServiceCliTest, DemoResultTableEndsWithTheLuminairesAndTheVerdict) {
   // An element budget instead of time: a few refinement rounds, about a second.
   const RunResult submitted = run({"submit", "--demo", "--max-elements", "2000", "--wait"});
   ASSERT_EQ(submitted.exit_code, 0) << submitted.err;
@@ -393,7 +393,12 @@ TEST_F(ServiceCliTest, DemoResultTableEndsWithTheOfficeVerdict) {
   EXPECT_THAT(table.out, HasSubstr("scene \"demo-office\""));
   EXPECT_THAT(table.out, HasSubstr("  desk_top "));
   EXPECT_THAT(table.out, HasSubstr("  workplane: E_min "));
-  EXPECT_THAT(table.out, HasSubstr("EN 12464-1 office (work plane \"workplane\": E_avg >= 500 lx"));
+  // The server's result carries the lighting report: the luminaires as read and the verdict.
+  EXPECT_THAT(table.out, HasSubstr("  panel_1    POINT  4000 "));
+  EXPECT_THAT(table.out, HasSubstr("EN 12464-1:2021 on maintained values: "));
+  EXPECT_THAT(table.out, HasSubstr("\n  task E_avg "));
+  EXPECT_THAT(table.out, HasSubstr("(band_south, band_north, band_west, band_east), needs >= 300 "
+                                   "lx: "));
   // The stop reason came through the server, the job store and GetResult.
   EXPECT_THAT(table.out, HasSubstr("NOT all met: the element budget ran out (--max-elements)"));
 }

@@ -7,6 +7,7 @@
 #include "luxbound/solve.h"
 #include "luxbound/v1/scene.pb.h"
 #include "server/api/demo_scene.h"
+#include "server/api/lighting_report.h"
 #include "server/api/result_conversion.h"
 #include "server/api/scene_conversion.h"
 #include "server/api/scene_json.h"
@@ -99,6 +100,8 @@ inline luxbound::v1::SolveResult local_result(const luxbound::v1::Scene& scene,
   absl::StatusOr<luxbound::SolveResult> result = luxbound::solve(*engine_scene, *engine_targets);
   if (!result.ok()) return {};
   luxbound::v1::SolveResult proto = api::to_proto_result(*result);
+  api::add_lighting_report(scene, *engine_scene, criterion_is_guaranteed(engine_targets->criterion),
+                           proto);
   clear_run_dependent_stats(&proto);
   return proto;
 }

@@ -80,6 +80,12 @@ enum class Criterion {
   kCertified,          // conjecture-free bounds
 };
 
+// Whether the criterion's ranges are guaranteed bounds (false for the baselines, whose ranges
+// are estimates).
+inline bool criterion_is_guaranteed(Criterion criterion) {
+  return criterion != Criterion::kHanrahan && criterion != Criterion::kLischinskiSampled;
+}
+
 // How interreflected light is bounded (MATH.md 6): kConstant keeps per element a radiosity
 // range valid at all of its points (first order in element size); kResidual adds a linear
 // estimate per element with bounds on its error (second order away from contact and
