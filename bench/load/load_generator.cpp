@@ -3,9 +3,10 @@
 //    each) submit tiny jobs and watch each to its end, for a few rounds; prints submit latency
 //    p50/p99, jobs/s, errors, the server's peak threads and its resident memory after each
 //    round (growth from round to round would be a leak).
-// 2. For each stream count M: M WatchJob streams on one RUNNING job at once; prints how many
-//    the server held, its threads and memory while holding them, and whether all of them
-//    ended when the job was cancelled.
+// 2. For each stream count M: M WatchJob streams on one RUNNING job at once (the client's
+//    callback streams: no generator thread per stream); prints how many the server held, its
+//    threads and memory while holding them, and whether all of them ended when the job was
+//    cancelled.
 // Bounded: a fixed number of requests, every RPC with a deadline, and --max-seconds for the
 // whole run, after which it kills the server and exits with status 2.
 #include <signal.h>

@@ -1,5 +1,6 @@
-// How many WatchJob streams a server holds at once: `streams` clients (one thread each,
-// spread over connections of kStreamsPerConnection) watch one RUNNING job; a stream is held
+// How many WatchJob streams a server holds at once: `streams` clients (callback streams of
+// the gRPC client, no thread each, spread over connections of kStreamsPerConnection) watch one
+// RUNNING job; a stream is held
 // once its first message (the job's snapshot) arrives. Then the job is cancelled, and every
 // held stream should end with the CANCELLED job and an OK status.
 #pragma once
@@ -17,11 +18,11 @@ inline constexpr int kStreamsPerConnection = 100;
 
 struct StreamHold {
   int requested = 0;
-  int held = 0;          // got their snapshot within the wait
-  int ended_cancelled = 0;  // ended OK with the job CANCELLED after the cancel
+  int held = 0;                     // got their snapshot within the wait
+  int ended_cancelled = 0;          // ended OK with the job CANCELLED after the cancel
   std::vector<std::string> errors;  // the first few streams that ended otherwise
   int error_count = 0;
-  double seconds_to_hold = 0;  // first stream opened to the last snapshot (or the wait's end)
+  double seconds_to_hold = 0;    // first stream opened to the last snapshot (or the wait's end)
   ProcStatus server_while_held;  // sampled with every stream held
 };
 

@@ -21,6 +21,7 @@ add_library(luxbound_service STATIC
   job_runner.cpp
   job_store_status.cpp
   lease_keeper.cpp
+  live_job.cpp
   lighting_analysis_service.cpp
   logging.cpp
   luxbound_server.cpp
@@ -43,6 +44,8 @@ add_library(luxbound_service STATIC
   token_file_watcher.cpp
   token_hash.cpp
   undecodable_request.cpp
+  watch_job_poller.cpp
+  watch_job_reactor.cpp
   worker_pool.cpp
 )
 # Headers are included as "server/service/<name>.h".

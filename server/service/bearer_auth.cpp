@@ -56,7 +56,7 @@ grpc::Status BearerAuthProcessor::Process(const InputMetadata& metadata, grpc::A
   return grpc::Status::OK;
 }
 
-absl::StatusOr<std::string> caller_tenant(const grpc::ServerContext& context,
+absl::StatusOr<std::string> caller_tenant(const grpc::ServerContextBase& context,
                                           const TenantTokens* tokens) {
   if (tokens == nullptr) return std::string();
   return tenant_of_metadata(context.client_metadata(), *tokens);

@@ -45,7 +45,7 @@ class BearerAuthProcessor final : public grpc::AuthMetadataProcessor {
 // The tenant of the call: "" without tokens (single-tenant mode); with tokens, the tenant
 // of the call's bearer token, or UNAUTHENTICATED (only if the tokens file was reloaded
 // between the processor's check and this call).
-absl::StatusOr<std::string> caller_tenant(const grpc::ServerContext& context,
+absl::StatusOr<std::string> caller_tenant(const grpc::ServerContextBase& context,
                                           const TenantTokens* tokens);
 
 }  // namespace luxbound::service

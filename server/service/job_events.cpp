@@ -21,8 +21,10 @@ JobEvents::Subscription JobEvents::subscribe(std::string_view id) {
 
 void JobEvents::publish(std::string_view id, const luxbound::v1::Job& job) {
   std::shared_ptr<Channel> channel;
+  std::shared_ptr<const Listener> listener;
   {
     std::lock_guard lock(mu_);
+    listener = listener_;
     auto it = channels_.find(id);
     if (it == channels_.end()) return;
     channel = it->second.lock();
@@ -37,20 +39,31 @@ void JobEvents::publish(std::string_view id, const luxbound::v1::Job& job) {
     ++channel->version;
   }
   channel->changed.notify_all();
+  if (listener != nullptr) (*listener)(id);
 }
 
 void JobEvents::close() {
-  std::lock_guard lock(mu_);
-  closed_ = true;
-  for (auto& [id, weak] : channels_) {
-    if (std::shared_ptr<Channel> channel = weak.lock()) {
-      {
-        std::lock_guard channel_lock(channel->mu);
-        channel->closed = true;
+  std::shared_ptr<const Listener> listener;
+  {
+    std::lock_guard lock(mu_);
+    closed_ = true;
+    listener = listener_;
+    for (auto& [id, weak] : channels_) {
+      if (std::shared_ptr<Channel> channel = weak.lock()) {
+        {
+          std::lock_guard channel_lock(channel->mu);
+          channel->closed = true;
+        }
+        channel->changed.notify_all();
       }
-      channel->changed.notify_all();
     }
   }
+  if (listener != nullptr) (*listener)("");
+}
+
+void JobEvents::set_listener(Listener listener) {
+  std::lock_guard lock(mu_);
+  listener_ = listener == nullptr ? nullptr : std::make_shared<const Listener>(std::move(listener));
 }
 
 JobEvents::Subscription::Wait JobEvents::Subscription::wait(absl::Duration timeout,

@@ -1,11 +1,14 @@
 // The per-job broadcast behind WatchJob: whoever changes a job publishes its new state here,
 // and every watcher of that job wakes up with the latest one. Watchers that fall behind get
 // the latest state only (each event is a complete Job, so nothing is lost but intermediate
-// progress). close() wakes every watcher for a shutdown.
+// progress). close() wakes every watcher for a shutdown. A listener (the WatchJob poller,
+// watch_job_poller.h) hears of every publication, so that watchers without a thread of their
+// own can poll their subscriptions when something changed instead of on a timer.
 #pragma once
 
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -30,6 +33,11 @@ class JobEvents {
   // Ends every subscription, present and future: wait() returns kClosed.
   void close();
 
+  // Called after every publish (with the job's id) and after close() (with ""), outside
+  // every lock here; it must be quick and not call back into this. Null: no listener.
+  using Listener = std::function<void(std::string_view id)>;
+  void set_listener(Listener listener);
+
  private:
   struct Channel {
     std::mutex mu;
@@ -42,6 +50,7 @@ class JobEvents {
   std::mutex mu_;
   std::map<std::string, std::weak_ptr<Channel>, std::less<>> channels_;
   bool closed_ = false;
+  std::shared_ptr<const Listener> listener_;  // guarded by mu_; copied out to be called
 };
 
 class JobEvents::Subscription {

@@ -14,12 +14,14 @@
 #include "server/service/grpc_status.h"
 #include "server/service/job_id.h"
 #include "server/service/job_proto.h"
+#include "server/service/live_job.h"
 #include "server/service/logging.h"
 #include "server/service/page_token.h"
 #include "server/service/render_map_rpc.h"
 #include "server/service/request_fingerprint.h"
 #include "server/service/service_limits.h"
 #include "server/service/stream_result_rpc.h"
+#include "server/service/watch_job_reactor.h"
 
 namespace luxbound::service {
 namespace {
@@ -109,7 +111,8 @@ LightingAnalysisService::LightingAnalysisService(const ServiceContext& context,
       write_monitor_(context.write_monitor),
       max_message_bytes_(context.max_message_bytes),
       remote_watch_refresh_(context.remote_watch_refresh),
-      on_queued_(std::move(on_queued)) {}
+      on_queued_(std::move(on_queued)),
+      watch_poller_(context.events, context.store) {}
 
 absl::StatusOr<JobRecord> LightingAnalysisService::caller_job(const grpc::ServerContext& context,
                                                               const std::string& name,
@@ -131,15 +134,7 @@ absl::Status LightingAnalysisService::store_write_status() const {
   return write_monitor_ == nullptr ? absl::OkStatus() : write_monitor_->write_status();
 }
 
-Job LightingAnalysisService::view(const JobRecord& record) {
-  Job job = to_job(record);
-  if (record.state == Job::RUNNING) {
-    if (std::optional<luxbound::v1::JobProgress> live = running_->progress(record.id)) {
-      *job.mutable_progress() = *std::move(live);
-    }
-  }
-  return job;
-}
+Job LightingAnalysisService::view(const JobRecord& record) { return live_job(record, *running_); }
 
 grpc::Status LightingAnalysisService::SubmitJob(grpc::ServerContext* context,
                                                 const luxbound::v1::SubmitJobRequest* request,
@@ -291,67 +286,22 @@ grpc::Status LightingAnalysisService::DeleteJob(grpc::ServerContext* context,
   return grpc::Status::OK;
 }
 
-grpc::Status LightingAnalysisService::WatchJob(
-    grpc::ServerContext* context, const luxbound::v1::WatchJobRequest* request,
-    grpc::ServerWriter<luxbound::v1::WatchJobResponse>* writer) {
+grpc::ServerWriteReactor<luxbound::v1::WatchJobResponse>* LightingAnalysisService::WatchJob(
+    grpc::CallbackServerContext* context, const luxbound::v1::WatchJobRequest* request) {
+  // Only the checks that need no store run here, on gRPC's thread; the store is read by the
+  // poller (the snapshot, which also checks that the caller owns the job).
+  const absl::StatusOr<std::string> tenant = caller_tenant(*context, tokens_);
+  if (!tenant.ok()) return finished_watch(to_grpc_status(tenant.status()));
   grpc::Status error;
-  const absl::StatusOr<JobRecord> owned = caller_job(*context, request->name(), &error);
-  if (!owned.ok()) return error;
-  const std::string& id = owned->id;
-  // Subscribe before reading the snapshot, so that no change in between is missed.
-  JobEvents::Subscription subscription = events_->subscribe(id);
-  absl::StatusOr<JobRecord> record = store_->get(id);
-  if (!record.ok()) return to_grpc_status(record.status());
-
-  luxbound::v1::WatchJobResponse response;
-  *response.mutable_job() = view(*record);
-  std::string last_sent = response.job().SerializeAsString();
-  if (!writer->Write(response)) {
-    return grpc::Status(grpc::StatusCode::CANCELLED, "the client went away");
-  }
-  absl::Time last_store_read = absl::Now();
-  while (!is_terminal(response.job().state())) {
-    if (context->IsCancelled()) {
-      return grpc::Status(grpc::StatusCode::CANCELLED,
-                          "the client went away or its deadline passed");
-    }
-    // The job's progress and outcome cannot be stored now: say so rather than go quiet.
-    if (const absl::Status unwritable = store_write_status(); !unwritable.ok()) {
-      return to_grpc_status(absl::UnavailableError(absl::StrCat(
-          store_unwritable_message(unwritable), "; ", job_name(id),
-          " keeps its place and its outcome is stored once the store can write; watch it "
-          "again later")));
-    }
-    Job job;
-    switch (subscription.wait(kWatchWakeInterval, &job)) {
-      case JobEvents::Subscription::Wait::kClosed:
-        return to_grpc_status(absl::UnavailableError(
-            "the server is shutting down; the job stays in the store; watch it again after the "
-            "restart"));
-      case JobEvents::Subscription::Wait::kTimeout: {
-        // Normally every change is broadcast; the store catches anything that was not. A job
-        // running on another replica is followed through the store, at its heartbeats' pace.
-        const absl::Duration refresh =
-            running_->contains(id) ? kWatchStoreRefresh : remote_watch_refresh_;
-        if (absl::Now() - last_store_read < refresh) continue;
-        last_store_read = absl::Now();
-        absl::StatusOr<JobRecord> fresh = store_->get(id);
-        if (!fresh.ok()) return to_grpc_status(fresh.status());
-        job = view(*fresh);
-        break;
-      }
-      case JobEvents::Subscription::Wait::kEvent:
-        break;
-    }
-    std::string bytes = job.SerializeAsString();
-    if (bytes == last_sent) continue;
-    last_sent = std::move(bytes);
-    *response.mutable_job() = std::move(job);
-    if (!writer->Write(response)) {
-      return grpc::Status(grpc::StatusCode::CANCELLED, "the client went away");
-    }
-  }
-  return grpc::Status::OK;
+  const absl::StatusOr<std::string> id = request_job_id(request->name(), &error);
+  if (!id.ok()) return finished_watch(error);
+  // Subscribe before the snapshot is read, so that no change in between is missed.
+  auto stream = std::make_shared<WatchJobReactor>(
+      WatchSources{store_, running_, write_monitor_, remote_watch_refresh_}, *tenant, *id,
+      events_->subscribe(*id));
+  stream->hold_until_done(stream);
+  watch_poller_.add(stream);
+  return stream.get();
 }
 
 grpc::Status LightingAnalysisService::GetResult(grpc::ServerContext* context,

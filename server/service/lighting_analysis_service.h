@@ -1,6 +1,9 @@
-// The gRPC service luxbound.v1.LightingAnalysis (proto/luxbound/v1/service.proto) on the
-// synchronous API: validation with field paths, the job store, the running jobs' live
-// progress and the per-job broadcast for WatchJob. Every job belongs to the tenant that
+// The gRPC service luxbound.v1.LightingAnalysis (proto/luxbound/v1/service.proto):
+// validation with field paths, the job store, the running jobs' live progress and the
+// per-job broadcast for WatchJob. Every method is on gRPC's synchronous API (a server thread
+// per call in flight) except WatchJob, which lasts as long as its job and is on the callback
+// API: a reactor per stream (watch_job_reactor.h), all of them driven by one poller thread
+// (watch_job_poller.h). Every job belongs to the tenant that
 // submitted it (bearer_auth.h): another tenant's job is NOT_FOUND on every method, exactly
 // as an unknown one, and ListJobs and request_id deduplication see only the caller's jobs.
 #pragma once
@@ -16,6 +19,7 @@
 #include "server/service/store_write_monitor.h"
 #include "server/service/tenant_quotas.h"
 #include "server/service/tenant_tokens.h"
+#include "server/service/watch_job_poller.h"
 
 namespace luxbound::service {
 
@@ -33,13 +37,18 @@ struct ServiceContext {
   absl::Duration remote_watch_refresh = absl::Seconds(1);
 };
 
-class LightingAnalysisService final : public luxbound::v1::LightingAnalysis::Service {
+class LightingAnalysisService final
+    : public luxbound::v1::LightingAnalysis::WithCallbackMethod_WatchJob<
+          luxbound::v1::LightingAnalysis::Service> {
  public:
   // `on_queued` is called after every newly stored job (it wakes a worker).
   LightingAnalysisService(const ServiceContext& context, std::function<void()> on_queued);
 
   // From now on SubmitJob answers UNAVAILABLE; the other methods keep working.
   void start_draining() { draining_ = true; }
+
+  // WatchJob streams open now (see WatchJobPoller::open_streams).
+  size_t open_watch_streams() const { return watch_poller_.open_streams(); }
 
   grpc::Status SubmitJob(grpc::ServerContext* context,
                          const luxbound::v1::SubmitJobRequest* request,
@@ -54,8 +63,8 @@ class LightingAnalysisService final : public luxbound::v1::LightingAnalysis::Ser
   grpc::Status DeleteJob(grpc::ServerContext* context,
                          const luxbound::v1::DeleteJobRequest* request,
                          google::protobuf::Empty* response) override;
-  grpc::Status WatchJob(grpc::ServerContext* context, const luxbound::v1::WatchJobRequest* request,
-                        grpc::ServerWriter<luxbound::v1::WatchJobResponse>* writer) override;
+  grpc::ServerWriteReactor<luxbound::v1::WatchJobResponse>* WatchJob(
+      grpc::CallbackServerContext* context, const luxbound::v1::WatchJobRequest* request) override;
   grpc::Status GetResult(grpc::ServerContext* context,
                          const luxbound::v1::GetResultRequest* request,
                          luxbound::v1::SolveResult* response) override;
@@ -87,6 +96,7 @@ class LightingAnalysisService final : public luxbound::v1::LightingAnalysis::Ser
   absl::Duration remote_watch_refresh_;
   std::function<void()> on_queued_;
   std::atomic<bool> draining_{false};
+  WatchJobPoller watch_poller_;  // last: its thread uses the members above
 };
 
 }  // namespace luxbound::service

@@ -19,9 +19,17 @@ class UndecodableRequestInterceptor final : public grpc::experimental::Intercept
     if (methods->QueryInterceptionHookPoint(InterceptionHookPoints::POST_RECV_MESSAGE)) {
       undecodable_ = methods->GetRecvMessage() == nullptr;
     }
+    // The sync handlers answer INTERNAL; the callback handlers (WatchJob) UNIMPLEMENTED with
+    // no message (UnimplementedWriteReactor in grpcpp/impl/codegen/server_callback_handlers.h).
+    const auto answered_for_bad_bytes = [&] {
+      const grpc::Status status = methods->GetSendStatus();
+      return status.error_code() == grpc::StatusCode::INTERNAL ||
+             (status.error_code() == grpc::StatusCode::UNIMPLEMENTED &&
+              status.error_message().empty());
+    };
     if (undecodable_ &&
         methods->QueryInterceptionHookPoint(InterceptionHookPoints::PRE_SEND_STATUS) &&
-        methods->GetSendStatus().error_code() == grpc::StatusCode::INTERNAL) {
+        answered_for_bad_bytes()) {
       methods->ModifySendStatus(to_grpc_status(absl::InvalidArgumentError(absl::StrCat(
           "the request is not a valid ", method_,
           " request: its bytes do not decode as the method's request message (truncated or "

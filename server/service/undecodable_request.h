@@ -6,7 +6,8 @@
 // and answers a failure with INTERNAL and protobuf's InitializationErrorString(), which is
 // empty for proto3 messages. The handler never sees the call; the supported place to change
 // the answer is a server interceptor: at POST_RECV_MESSAGE the received message is null
-// exactly when decoding failed, and at PRE_SEND_STATUS the status can be replaced.
+// exactly when decoding failed, and at PRE_SEND_STATUS the status can be replaced. Its
+// callback handlers (WatchJob is one) answer UNIMPLEMENTED with no message instead.
 #pragma once
 
 #include <grpcpp/support/server_interceptor.h>
@@ -15,8 +16,9 @@
 
 namespace luxbound::service {
 
-// For ServerBuilder::experimental().SetInterceptorCreators: turns the INTERNAL answer to an
-// undecodable request into INVALID_ARGUMENT "the request is not a valid {method} request:
+// For ServerBuilder::experimental().SetInterceptorCreators: turns the INTERNAL (sync) or
+// UNIMPLEMENTED (callback) answer to an undecodable request into INVALID_ARGUMENT "the request is
+// not a valid {method} request:
 // ...". Every other status passes unchanged, RESOURCE_EXHAUSTED too (gRPC's handler for a
 // server without free threads also leaves the message null). Unary and server-streaming
 // methods only (all of LightingAnalysis): a client stream has no single request to judge.

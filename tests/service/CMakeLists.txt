@@ -92,3 +92,11 @@ target_include_directories(luxbound-fault-run PRIVATE ${PROJECT_SOURCE_DIR}/test
 target_compile_definitions(luxbound-fault-run
                            PRIVATE LUXBOUND_SERVER_PATH="$<TARGET_FILE:luxbound-server>")
 add_dependencies(luxbound-fault-run luxbound-server)
+
+# WatchJob on the callback API: in-process (a job held QUEUED, changed by the test) and end to
+# end (hundreds of streams on the real server, its threads read from /proc).
+luxbound_service_test(watch_job_reactor_test watch_job_reactor_test.cpp)
+luxbound_service_test(watch_job_e2e_test watch_job_e2e_test.cpp TIMEOUT 120)
+target_compile_definitions(watch_job_e2e_test
+                           PRIVATE LUXBOUND_SERVER_PATH="$<TARGET_FILE:luxbound-server>")
+add_dependencies(watch_job_e2e_test luxbound-server)
