@@ -44,6 +44,7 @@ struct Flags {
   int rounds = 3;
   std::vector<int> streams = {100, 500, 1000, 2000};
   int workers = 2;
+  bool watch_queued = false;
   double max_seconds = 600;
 };
 
@@ -133,26 +134,42 @@ void client_load(const Flags& flags) {
 void stream_capacity(const Flags& flags) {
   std::printf(
       "\n| WatchJob streams opened | held | ended with the cancel | errors | time to hold all | "
-      "server threads | server RSS |\n|---:|---:|---:|---:|---:|---:|---:|\n");
+      "server threads | server RSS | poller CPU |\n|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   const std::string dir = fresh_dir("streams");
   auto server = start_server(flags, dir);
   auto stub = t::make_stub(server->address());
-  for (const int streams : flags.streams) {
-    Job job;  // the office with a target it cannot meet: RUNNING until cancelled
+  // The office with a target it cannot meet: RUNNING until cancelled.
+  const auto start_slow_job = [&](Job* job) {
     const grpc::Status submitted =
-        t::submit(*stub, luxbound::api::demo_office_scene(), t::slow_targets(3600), &job);
-    if (!submitted.ok() ||
-        t::wait_for_state(*stub, job.name(), Job::RUNNING, 60).state() != Job::RUNNING) {
-      std::printf("| %d | the job to watch did not start: %s | | | | | |\n", streams,
-                  submitted.error_message().c_str());
+        t::submit(*stub, luxbound::api::demo_office_scene(), t::slow_targets(3600), job);
+    if (submitted.ok() &&
+        t::wait_for_state(*stub, job->name(), Job::RUNNING, 60).state() == Job::RUNNING) {
+      return true;
+    }
+    std::printf("| the job to watch did not start: %s |\n", submitted.error_message().c_str());
+    return false;
+  };
+  Job busy;  // --watch-queued: keeps the one worker busy, so that the watched jobs stay QUEUED
+  if (flags.watch_queued && !start_slow_job(&busy)) return;
+  for (const int streams : flags.streams) {
+    Job job;
+    if (flags.watch_queued) {
+      if (!t::submit(*stub, luxbound::api::demo_office_scene(), t::slow_targets(3600), &job).ok()) {
+        break;
+      }
+    } else if (!start_slow_job(&job)) {
       break;
     }
     const load::StreamHold hold =
         load::hold_streams(server->address(), server->pid(), job.name(), streams, 30);
     const bool alive = load::read_proc_status(server->pid()).alive;
-    std::printf("| %d | %d | %d | %d | %.2f s | %d | %.0f MiB |%s\n", streams, hold.held,
+    char poller_cpu[32] = "-";
+    if (hold.poller_cpu_share >= 0) {
+      std::snprintf(poller_cpu, sizeof poller_cpu, "%.1f%%", 100 * hold.poller_cpu_share);
+    }
+    std::printf("| %d | %d | %d | %d | %.2f s | %d | %.0f MiB | %s |%s\n", streams, hold.held,
                 hold.ended_cancelled, hold.error_count, hold.seconds_to_hold,
-                hold.server_while_held.threads, mib(hold.server_while_held.rss_bytes),
+                hold.server_while_held.threads, mib(hold.server_while_held.rss_bytes), poller_cpu,
                 alive ? "" : " **the server died**");
     for (const std::string& error : hold.errors) std::fprintf(stderr, "  %s\n", error.c_str());
     std::fflush(stdout);
@@ -173,9 +190,13 @@ int main(int argc, char** argv) {
   app.add_option("--streams", flags.streams, "WatchJob stream counts to try (0: none)")
       ->delimiter(',');
   app.add_option("--workers", flags.workers, "the server's --workers");
+  app.add_flag("--watch-queued", flags.watch_queued,
+               "watch a QUEUED job (no progress to send) instead of a RUNNING one; sets "
+               "--workers 1");
   app.add_option("--max-seconds", flags.max_seconds, "stop everything after this long");
   CLI11_PARSE(app, argc, argv);
   std::erase_if(flags.streams, [](int streams) { return streams <= 0; });
+  if (flags.watch_queued) flags.workers = 1;
   start_watchdog(flags.max_seconds);
   client_load(flags);
   if (!flags.streams.empty()) stream_capacity(flags);

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <thread>
 
+#include "server/service/watch_job_poller.h"
 #include "service/grpc_test_client.h"
 
 namespace luxbound::load {
@@ -114,6 +115,16 @@ StreamHold hold_streams(const std::string& address, pid_t server_pid, const std:
   }
   hold.seconds_to_hold = std::chrono::duration<double>(Clock::now() - start).count();
   hold.server_while_held = read_proc_status(server_pid);
+  // What keeping them costs the poller (its tick polls every stream) while nothing changes
+  // but the job's progress.
+  const double poller_before = thread_cpu_seconds(server_pid, service::kWatchPollerThreadName);
+  if (poller_before >= 0) {
+    std::this_thread::sleep_for(
+        std::chrono::milliseconds(static_cast<int64_t>(1e3 * kIdleHoldSeconds)));
+    const double poller_after = thread_cpu_seconds(server_pid, service::kWatchPollerThreadName);
+    if (poller_after >= 0)
+      hold.poller_cpu_share = (poller_after - poller_before) / kIdleHoldSeconds;
+  }
 
   auto stub = t::make_stub(address);
   grpc::ClientContext context;

@@ -24,7 +24,12 @@ struct StreamHold {
   int error_count = 0;
   double seconds_to_hold = 0;    // first stream opened to the last snapshot (or the wait's end)
   ProcStatus server_while_held;  // sampled with every stream held
+  // The share of a core the server's WatchJob poller thread used over kIdleHoldSeconds with
+  // every stream held; -1 without such a thread (the synchronous WatchJob).
+  double poller_cpu_share = -1;
 };
+
+inline constexpr double kIdleHoldSeconds = 5;
 
 // `job_name` must be RUNNING and stay so until this cancels it; `wait_seconds` bounds each
 // phase (holding, ending).

@@ -81,4 +81,14 @@ JobEvents::Subscription::Wait JobEvents::Subscription::wait(absl::Duration timeo
   return Wait::kClosed;
 }
 
+JobEvents::Subscription::Wait JobEvents::Subscription::poll(luxbound::v1::Job* job) {
+  std::lock_guard lock(channel_->mu);
+  if (channel_->version != seen_) {
+    seen_ = channel_->version;
+    *job = channel_->latest;
+    return Wait::kEvent;
+  }
+  return channel_->closed ? Wait::kClosed : Wait::kTimeout;
+}
+
 }  // namespace luxbound::service

@@ -60,6 +60,9 @@ class JobEvents::Subscription {
   // Waits up to `timeout` for a publication newer than the last one returned; on kEvent
   // `job` is the latest state.
   Wait wait(absl::Duration timeout, luxbound::v1::Job* job);
+  // The same without waiting (no condition-variable wait, no system call): kTimeout when
+  // nothing is new.
+  Wait poll(luxbound::v1::Job* job);
 
  private:
   friend class JobEvents;

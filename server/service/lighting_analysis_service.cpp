@@ -112,7 +112,7 @@ LightingAnalysisService::LightingAnalysisService(const ServiceContext& context,
       max_message_bytes_(context.max_message_bytes),
       remote_watch_refresh_(context.remote_watch_refresh),
       on_queued_(std::move(on_queued)),
-      watch_poller_(context.events, context.store) {}
+      watch_poller_(context.events, context.store, context.write_monitor) {}
 
 absl::StatusOr<JobRecord> LightingAnalysisService::caller_job(const grpc::ServerContext& context,
                                                               const std::string& name,
@@ -296,9 +296,8 @@ grpc::ServerWriteReactor<luxbound::v1::WatchJobResponse>* LightingAnalysisServic
   const absl::StatusOr<std::string> id = request_job_id(request->name(), &error);
   if (!id.ok()) return finished_watch(error);
   // Subscribe before the snapshot is read, so that no change in between is missed.
-  auto stream = std::make_shared<WatchJobReactor>(
-      WatchSources{store_, running_, write_monitor_, remote_watch_refresh_}, *tenant, *id,
-      events_->subscribe(*id));
+  auto stream = std::make_shared<WatchJobReactor>(WatchSources{running_, remote_watch_refresh_},
+                                                  *tenant, *id, events_->subscribe(*id));
   stream->hold_until_done(stream);
   watch_poller_.add(stream);
   return stream.get();

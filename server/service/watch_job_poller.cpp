@@ -1,5 +1,7 @@
 #include "server/service/watch_job_poller.h"
 
+#include <pthread.h>
+
 #include <chrono>
 #include <map>
 #include <utility>
@@ -18,7 +20,8 @@ Clock::duration wake_interval() {
 // The store reads of the last kWatchWakeInterval, by job: what many watchers of one job share.
 class RecentReads final : public StoreReads {
  public:
-  explicit RecentReads(JobStore* store) : store_(store) {}
+  RecentReads(JobStore* store, const StoreWriteMonitor* write_monitor)
+      : store_(store), write_monitor_(write_monitor) {}
 
   absl::StatusOr<JobRecord> get(const std::string& id, SteadyTime after) override {
     auto it = reads_.find(id);
@@ -29,8 +32,12 @@ class RecentReads final : public StoreReads {
     return record;
   }
 
-  void forget_older_than(SteadyTime oldest) {
+  const absl::Status& write_status() const override { return write_status_; }
+
+  // A new pass: reads older than `oldest` are forgotten, the write status is read again.
+  void start_pass(SteadyTime oldest) {
     std::erase_if(reads_, [&](const auto& entry) { return entry.second.started < oldest; });
+    write_status_ = write_monitor_ == nullptr ? absl::OkStatus() : write_monitor_->write_status();
   }
 
  private:
@@ -39,13 +46,19 @@ class RecentReads final : public StoreReads {
     absl::StatusOr<JobRecord> record;
   };
   JobStore* store_;
+  const StoreWriteMonitor* write_monitor_;
   std::map<std::string, Read, std::less<>> reads_;
+  absl::Status write_status_;
 };
 
 }  // namespace
 
-WatchJobPoller::WatchJobPoller(JobEvents* events, JobStore* store)
-    : events_(events), store_(store), wakeup_(std::make_shared<Wakeup>()) {
+WatchJobPoller::WatchJobPoller(JobEvents* events, JobStore* store,
+                               const StoreWriteMonitor* write_monitor)
+    : events_(events),
+      store_(store),
+      write_monitor_(write_monitor),
+      wakeup_(std::make_shared<Wakeup>()) {
   events_->set_listener([wakeup = wakeup_](std::string_view id) {
     {
       std::lock_guard lock(wakeup->mu);
@@ -58,6 +71,8 @@ WatchJobPoller::WatchJobPoller(JobEvents* events, JobStore* store)
     wakeup->changed.notify_one();
   });
   thread_ = std::thread([this] { run(); });
+  // Named so that its CPU time can be told apart (/proc/PID/task/*/comm; bench/load).
+  pthread_setname_np(thread_.native_handle(), kWatchPollerThreadName);
 }
 
 WatchJobPoller::~WatchJobPoller() { stop(); }
@@ -84,7 +99,7 @@ void WatchJobPoller::stop() {
 
 void WatchJobPoller::run() {
   std::vector<std::shared_ptr<WatchJobReactor>> streams;
-  RecentReads reads(store_);
+  RecentReads reads(store_, write_monitor_);
   SteadyTime next_tick = Clock::now();
   for (;;) {
     std::vector<std::shared_ptr<WatchJobReactor>> added;
@@ -104,7 +119,7 @@ void WatchJobPoller::run() {
     const SteadyTime now = Clock::now();
     const bool tick = now >= next_tick;
     if (tick) next_tick = now + wake_interval();
-    reads.forget_older_than(now - wake_interval());
+    reads.start_pass(now - wake_interval());
 
     const size_t first_added = streams.size();
     streams.insert(streams.end(), std::make_move_iterator(added.begin()),

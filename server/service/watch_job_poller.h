@@ -19,14 +19,19 @@
 
 #include "server/service/job_events.h"
 #include "server/service/job_store.h"
+#include "server/service/store_write_monitor.h"
 #include "server/service/watch_job_reactor.h"
 
 namespace luxbound::service {
 
+// The poller thread's name (15 characters at most).
+inline constexpr char kWatchPollerThreadName[] = "watch-poller";
+
 class WatchJobPoller {
  public:
-  // Listens to `events` until stopped; reads `store`.
-  WatchJobPoller(JobEvents* events, JobStore* store);
+  // Listens to `events` until stopped; reads `store`. `write_monitor` null: the store is
+  // taken to be writable.
+  WatchJobPoller(JobEvents* events, JobStore* store, const StoreWriteMonitor* write_monitor);
   ~WatchJobPoller();  // stop()
 
   // Polls `stream` from now on, first at once; forgets it once gRPC is done with it.
@@ -54,6 +59,7 @@ class WatchJobPoller {
 
   JobEvents* events_;
   JobStore* store_;
+  const StoreWriteMonitor* write_monitor_;
   std::shared_ptr<Wakeup> wakeup_;
   std::atomic<size_t> open_streams_{0};
   std::thread thread_;

@@ -7,6 +7,7 @@
 #include "server/service/job_id.h"
 #include "server/service/live_job.h"
 #include "server/service/service_limits.h"
+#include "server/service/store_write_monitor.h"
 
 namespace luxbound::service {
 namespace {
@@ -55,11 +56,6 @@ Job WatchJobReactor::view(const JobRecord& record) const {
   return live_job(record, *sources_.running);
 }
 
-absl::Status WatchJobReactor::store_write_status() const {
-  return sources_.write_monitor == nullptr ? absl::OkStatus()
-                                           : sources_.write_monitor->write_status();
-}
-
 void WatchJobReactor::poll(StoreReads& reads) {
   // Only the poller calls this, so started_ and last_store_read_ are its own; mu_ guards
   // what the gRPC reactions share, and is released around the store read.
@@ -70,7 +66,7 @@ void WatchJobReactor::poll(StoreReads& reads) {
     if (finishing_ || done_ || terminal_queued_) return;
     if (!started_) {
       read_after = subscribed_at_;  // the snapshot: read after subscribing
-    } else if (const absl::Status unwritable = store_write_status(); !unwritable.ok()) {
+    } else if (const absl::Status& unwritable = reads.write_status(); !unwritable.ok()) {
       // The job's progress and outcome cannot be stored now: say so rather than go quiet.
       step = end(to_grpc_status(absl::UnavailableError(absl::StrCat(
           store_unwritable_message(unwritable), "; ", job_name(id_),
@@ -78,7 +74,7 @@ void WatchJobReactor::poll(StoreReads& reads) {
           "again later"))));
     } else {
       Job job;
-      switch (subscription_.wait(absl::ZeroDuration(), &job)) {
+      switch (subscription_.poll(&job)) {
         case JobEvents::Subscription::Wait::kClosed:
           step = end(to_grpc_status(
               absl::UnavailableError("the server is shutting down; the job stays in the store; "

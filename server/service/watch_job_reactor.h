@@ -22,27 +22,26 @@
 #include "server/service/job_events.h"
 #include "server/service/job_store.h"
 #include "server/service/running_jobs.h"
-#include "server/service/store_write_monitor.h"
 
 namespace luxbound::service {
 
 using SteadyTime = std::chrono::steady_clock::time_point;
 
-// What the streams read. `write_monitor` null: the store is taken to be writable.
+// What the streams read besides the store (StoreReads).
 struct WatchSources {
-  JobStore* store;
   RunningJobs* running;
-  const StoreWriteMonitor* write_monitor;
   // The store is re-read this often for a job running on another replica.
   absl::Duration remote_refresh;
 };
 
-// Store reads shared by the streams of one poller pass: many watchers of one job cost one
-// read. get() answers with a read that started after `after`, reading again if none did.
+// The store as the streams of one poller pass see it, shared: many watchers of one job cost
+// one read. get() answers with a read that started after `after`, reading again if none
+// did; write_status() is OK while the store can write, read once a pass.
 class StoreReads {
  public:
   virtual ~StoreReads() = default;
   virtual absl::StatusOr<JobRecord> get(const std::string& id, SteadyTime after) = 0;
+  virtual const absl::Status& write_status() const = 0;
 };
 
 class WatchJobReactor final : public grpc::ServerWriteReactor<luxbound::v1::WatchJobResponse> {
@@ -79,7 +78,6 @@ class WatchJobReactor final : public grpc::ServerWriteReactor<luxbound::v1::Watc
   Step end(grpc::Status status);
   // The stored job with the live progress of a running one.
   luxbound::v1::Job view(const JobRecord& record) const;
-  absl::Status store_write_status() const;
 
   const WatchSources sources_;
   const std::string tenant_;

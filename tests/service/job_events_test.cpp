@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
 #include <thread>
+#include <vector>
 
 namespace luxbound::service {
 namespace {
@@ -51,6 +53,31 @@ TEST(JobEvents, CloseWakesWaitersAndLaterSubscribers) {
   EXPECT_EQ(sub.wait(absl::Seconds(30), &job), Wait::kClosed);
   closer.join();
   EXPECT_EQ(events.subscribe("b").wait(absl::Seconds(30), &job), Wait::kClosed);
+}
+
+TEST(JobEvents, PollAnswersAtOnceWithWhatIsNew) {
+  JobEvents events;
+  JobEvents::Subscription sub = events.subscribe("a");
+  luxbound::v1::Job job;
+  EXPECT_EQ(sub.poll(&job), Wait::kTimeout);
+  events.publish("a", job_in(luxbound::v1::Job::RUNNING));
+  events.close();
+  ASSERT_EQ(sub.poll(&job), Wait::kEvent);  // the event before the close first
+  EXPECT_EQ(job.state(), luxbound::v1::Job::RUNNING);
+  EXPECT_EQ(sub.poll(&job), Wait::kClosed);
+}
+
+TEST(JobEvents, TheListenerHearsOfEveryPublicationAndTheClose) {
+  JobEvents events;
+  std::vector<std::string> heard;
+  events.set_listener([&](std::string_view id) { heard.emplace_back(id); });
+  events.publish("a", job_in(luxbound::v1::Job::RUNNING));  // nobody watches "a": not heard
+  JobEvents::Subscription sub = events.subscribe("a");
+  events.publish("a", job_in(luxbound::v1::Job::RUNNING));
+  events.close();
+  events.set_listener(nullptr);
+  events.publish("a", job_in(luxbound::v1::Job::SUCCEEDED));
+  EXPECT_EQ(heard, (std::vector<std::string>{"a", ""}));
 }
 
 }  // namespace
