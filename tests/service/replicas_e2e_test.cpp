@@ -2,7 +2,8 @@
 // test, postgres_test_server.h). Jobs are submitted through every replica; the replica running
 // a job is killed with SIGKILL in the middle of it; its lease expires and another replica
 // finishes the job. Every acknowledged job ends exactly once, SUCCEEDED, with the result of
-// the in-process solve; a cancel and a watch through a replica that does not run the job work.
+// the in-process solve; a cancel and watches through a replica that does not run the job work
+// (one synchronous client and 100 callback streams, each seeing progress and the end).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -15,6 +16,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "server/api/demo_scene.h"
+#include "service/async_watch.h"
 #include "service/client_load.h"
 #include "service/grpc_test_client.h"
 #include "service/postgres_test_server.h"
@@ -31,6 +33,7 @@ using testing::ServerProcess;
 constexpr const char* kServer = LUXBOUND_SERVER_PATH;
 constexpr int kReplicas = 3;
 constexpr int kTinyJobs = 50;
+constexpr int kRemoteStreams = 100;         // WatchJob streams on the replica not running the job
 constexpr const char* kLeaseSeconds = "2";  // heartbeats every 0.5 s
 // The demo office to this many elements: a few seconds, long enough to be killed mid-solve.
 constexpr int64_t kLongJobElements = 12000;
@@ -216,6 +219,11 @@ TEST_F(ReplicasE2e, AKilledReplicasJobIsFinishedByAnotherAndEveryJobEndsOnce) {
   std::vector<Job> remote_events;
   std::thread watcher(
       [&] { remote_events = testing::watch(*stubs[other], slow.name(), 60).events; });
+  // And many more streams on the callback API, all fed by the other replica's store reads.
+  std::vector<std::unique_ptr<testing::AsyncWatch>> remote_streams;
+  for (int i = 0; i < kRemoteStreams; ++i) {
+    remote_streams.push_back(std::make_unique<testing::AsyncWatch>(*stubs[other], slow.name()));
+  }
   // Progress stored by the runner's heartbeats reaches the other replica's GetJob.
   Job remote = testing::get_job(*stubs[other], slow.name());
   for (int i = 0; i < 100 && !remote.has_progress(); ++i) {
@@ -243,6 +251,18 @@ TEST_F(ReplicasE2e, AKilledReplicasJobIsFinishedByAnotherAndEveryJobEndsOnce) {
     if (event.has_progress()) rounds.insert(event.progress().round());
   }
   EXPECT_GE(rounds.size(), 2u) << "the watch through the other replica saw no progress events";
+  for (auto& stream : remote_streams) {
+    ASSERT_TRUE(stream->wait_done(30));
+    EXPECT_TRUE(stream->status().ok()) << stream->status().error_message();
+    const std::vector<Job> events = stream->events();
+    ASSERT_FALSE(events.empty());
+    EXPECT_EQ(events.back().state(), Job::CANCELLED);
+    std::set<int> stream_rounds;
+    for (const Job& event : events) {
+      if (event.has_progress()) stream_rounds.insert(event.progress().round());
+    }
+    EXPECT_GE(stream_rounds.size(), 2u) << "a callback stream saw no progress from the store";
+  }
   std::cout << "the killed replica's job SUCCEEDED " << recovered_seconds
             << " s after the kill (lease " << kLeaseSeconds
             << " s); cancel through the other replica took " << cancel_seconds
