@@ -48,9 +48,11 @@ inline constexpr absl::Duration kMaxLease = absl::Hours(1);
 // Idle workers look for queued jobs at least this often (besides being woken on submit).
 inline constexpr absl::Duration kWorkerPollInterval = absl::Seconds(1);
 
-// A WatchJob stream checks for a gone client this often, and re-reads the store this often
-// in case a change was not broadcast (for a job running on another replica: at the
-// heartbeat's pace, LeaseTerms::heartbeat).
+// The WatchJob poller (watch_job_poller.h) polls every stream this often: the store's write
+// status, and whether its re-read of the store is due; a stream re-reads the store this
+// often in case a change was not broadcast (for a job running on another replica: at the
+// heartbeat's pace, LeaseTerms::heartbeat). Reads of one job younger than the interval are
+// shared by its streams.
 inline constexpr absl::Duration kWatchWakeInterval = absl::Milliseconds(200);
 inline constexpr absl::Duration kWatchStoreRefresh = absl::Seconds(5);
 
