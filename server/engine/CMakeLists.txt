@@ -18,6 +18,8 @@ add_library(luxbound_engine
   src/visibility/ray_scene.cpp
   src/visibility/scene_closure.cpp
   src/hierarchy/element_tree.cpp
+  src/hierarchy/normal_cone.cpp
+  src/hierarchy/cluster_tree.cpp
   src/luminaire/luminaire_geometry.cpp
   src/luminaire/segment_visibility.cpp
   src/luminaire/direct_light.cpp

@@ -11,24 +11,9 @@
 #include <vector>
 
 #include "luxbound/polygon.h"
+#include "src/math/box.h"
 
 namespace luxbound {
-
-struct Box {
-  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-  void add(const Vec3& p) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-  }
-  void add(const Box& b) {
-    add(b.lo);
-    add(b.hi);
-  }
-  double half_area() const {
-    const Vec3 d = hi - lo;
-    return d.x * d.y + d.y * d.z + d.z * d.x;
-  }
-};
 
 // The separating axes of the shaft conv(a ∪ b) that can separate it from an axis-aligned box
 // (the coordinate axes, the hull's side planes, and edge-axis cross products), with the
