@@ -10,6 +10,7 @@ add_library(luxbound_engine
   src/bounds/kernel_derivatives.cpp
   src/bounds/geometric_bound.cpp
   src/bounds/form_factor_bounds.cpp
+  src/bounds/cluster_transfer_bound.cpp
   src/visibility/shaft.cpp
   src/visibility/occluder_bvh.cpp
   src/visibility/point_occlusion.cpp
