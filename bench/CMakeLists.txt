@@ -35,3 +35,9 @@ target_include_directories(luxbound-load PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_compile_definitions(luxbound-load
                            PRIVATE LUXBOUND_SERVER_PATH="$<TARGET_FILE:luxbound-server>")
 add_dependencies(luxbound-load luxbound-server)
+
+# Initial links the cluster tree would leave on the furnished offices (README.md, issue 14).
+add_executable(luxbound-bench-cluster-links cluster_links.cpp furnished_office.cpp)
+target_link_libraries(luxbound-bench-cluster-links
+  PRIVATE luxbound_api luxbound_engine luxbound_flags)
+target_include_directories(luxbound-bench-cluster-links PRIVATE ${PROJECT_SOURCE_DIR}/server/engine)
