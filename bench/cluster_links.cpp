@@ -135,7 +135,7 @@ void run(int cells) {
       }
     };
     for (int r : receivers) {
-      const ReceiverRegion region = ReceiverRegion::polygon(el[r].poly);
+      const ClusterReceiver region = ClusterReceiver::polygon(el[r].poly);
       one(el[r].root_polygon, [&](const ClusterNode& node) {
         const ClusterTransferBound b = cluster_transfer_bound(region, SourceCluster::of(node));
         return b.separated ? b.visible : -1.0;

@@ -40,6 +40,7 @@ using Clock = std::chrono::steady_clock;
 struct Row {
   int cells = 0;
   bool hierarchy = true;
+  bool clusters = false;  // SolveOptions::cluster_linking
   int64_t polygons = 0, grid_points = 0;
   double first_answer_s = 0, total_s = 0, worst = 0, median = 0;
   int64_t links = 0, shaft_tests = 0, peak_bytes = 0;
@@ -48,10 +49,11 @@ struct Row {
 };
 
 // One solve, in this process: what the row needs.
-Row measure(int cells, bool hierarchy, double max_seconds, int threads) {
+Row measure(int cells, bool hierarchy, bool clusters, double max_seconds, int threads) {
   Row row;
   row.cells = cells;
   row.hierarchy = hierarchy;
+  row.clusters = clusters;
   const v1::Scene proto = bench::furnished_office(cells);
   auto scene = api::to_engine_scene(proto);
   if (!scene.ok()) {
@@ -65,6 +67,7 @@ Row measure(int cells, bool hierarchy, double max_seconds, int threads) {
   SolveOptions options;
   options.threads = threads;
   options.test_every_occluder = !hierarchy;
+  options.cluster_linking = clusters;
   const auto start = Clock::now();
   options.on_progress = [&](const Progress& p) {
     const double t = std::chrono::duration<double>(Clock::now() - start).count();
@@ -96,13 +99,13 @@ Row measure(int cells, bool hierarchy, double max_seconds, int threads) {
 }
 
 // measure() in a child process (its own peak memory), the row back through a pipe.
-Row measure_in_child(int cells, bool hierarchy, double max_seconds, int threads) {
+Row measure_in_child(int cells, bool hierarchy, bool clusters, double max_seconds, int threads) {
   int fd[2];
   if (pipe(fd) != 0) std::exit(1);
   const pid_t pid = fork();
   if (pid == 0) {
     close(fd[0]);
-    const Row r = measure(cells, hierarchy, max_seconds, threads);
+    const Row r = measure(cells, hierarchy, clusters, max_seconds, threads);
     std::ostringstream out;
     out.precision(17);
     out << r.polygons << ' ' << r.grid_points << ' ' << r.first_answer_s << ' ' << r.total_s << ' '
@@ -124,6 +127,7 @@ Row measure_in_child(int cells, bool hierarchy, double max_seconds, int threads)
   Row r;
   r.cells = cells;
   r.hierarchy = hierarchy;
+  r.clusters = clusters;
   std::istringstream in(text);
   in >> r.polygons >> r.grid_points >> r.first_answer_s >> r.total_s >> r.worst >> r.median >>
       r.links >> r.shaft_tests >> r.peak_bytes;
@@ -139,6 +143,10 @@ Row measure_in_child(int cells, bool hierarchy, double max_seconds, int threads)
   return r;
 }
 
+const char* mode_name(const Row& r) {
+  return r.clusters ? "BVH + clusters" : r.hierarchy ? "BVH" : "every one";
+}
+
 std::vector<int> parse_sizes(const std::string& s) {
   std::vector<int> out;
   std::stringstream in(s);
@@ -150,6 +158,7 @@ int run(int argc, char** argv) {
   std::vector<int> sizes{1, 2, 4, 6};
   double max_seconds = 60;
   int threads = 2, compare_up_to = 0;
+  bool with_clusters = false;
   std::string out_dir = "bench/results";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -168,6 +177,8 @@ int run(int argc, char** argv) {
       threads = std::atoi(next().c_str());
     } else if (a == "--compare-up-to") {
       compare_up_to = std::atoi(next().c_str());
+    } else if (a == "--clusters") {
+      with_clusters = true;
     } else if (a == "--out") {
       out_dir = next();
     } else if (a == "--write-scene") {
@@ -178,18 +189,23 @@ int run(int argc, char** argv) {
       return out ? 0 : 1;
     } else {
       std::cerr << "usage: luxbound-bench-scaling [--sizes K,K,...] [--max-seconds S] "
-                   "[--threads N] [--compare-up-to K] [--out DIR] [--write-scene K FILE]\n";
+                   "[--threads N] [--compare-up-to K] [--clusters] [--out DIR] "
+                   "[--write-scene K FILE]\n";
       return 2;
     }
   }
   std::vector<Row> rows;
   for (int k : sizes) {
-    for (bool hierarchy : {true, false}) {
+    // Modes alternate per size: the BVH, with --clusters the BVH and cluster linking, and up to
+    // --compare-up-to every occluder.
+    for (int mode = 0; mode < 3; ++mode) {
+      const bool hierarchy = mode != 2, clusters = mode == 1;
+      if (clusters && !with_clusters) continue;
       if (!hierarchy && k > compare_up_to) continue;
-      const Row r = measure_in_child(k, hierarchy, max_seconds, threads);
+      const Row r = measure_in_child(k, hierarchy, clusters, max_seconds, threads);
       std::fprintf(stderr, "%dx%d %s: %lld polygons, first answer %.2f s, worst %.1f%%, %s\n", k, k,
-                   hierarchy ? "bvh" : "every occluder", static_cast<long long>(r.polygons),
-                   r.first_answer_s, 100 * r.worst, r.stop.c_str());
+                   mode_name(r), static_cast<long long>(r.polygons), r.first_answer_s,
+                   100 * r.worst, r.stop.c_str());
       rows.push_back(r);
     }
   }
@@ -203,10 +219,10 @@ int run(int argc, char** argv) {
                   "| %dx%d | %lld | %lld | %s | %.2f | %.1f | %.1f%% | %.1f%% | %lld | %lld | %lld "
                   "| %s |\n",
                   r.cells, r.cells, static_cast<long long>(r.polygons),
-                  static_cast<long long>(r.grid_points), r.hierarchy ? "BVH" : "every one",
-                  r.first_answer_s, r.total_s, 100 * r.worst, 100 * r.median,
-                  static_cast<long long>(r.links), static_cast<long long>(r.shaft_tests),
-                  static_cast<long long>(r.peak_bytes >> 20), r.stop.c_str());
+                  static_cast<long long>(r.grid_points), mode_name(r), r.first_answer_s, r.total_s,
+                  100 * r.worst, 100 * r.median, static_cast<long long>(r.links),
+                  static_cast<long long>(r.shaft_tests), static_cast<long long>(r.peak_bytes >> 20),
+                  r.stop.c_str());
     md << line;
   }
   std::cout << md.str();
@@ -223,12 +239,18 @@ int run(int argc, char** argv) {
         "time'\nplot ";
   for (size_t k = 0; k < rows.size(); ++k) {
     const Row& r = rows[k];
-    dat << "# " << r.polygons << " polygons, " << (r.hierarchy ? "BVH" : "every occluder") << "\n";
+    dat << "# " << r.polygons << " polygons, " << mode_name(r) << "\n";
     for (const auto& [t, w] : r.series) dat << t << ' ' << w << '\n';
     dat << "\n\n";
     gp << (k ? ", \\\n     " : "") << "'scaling.dat' index " << k << " with linespoints "
-       << (r.hierarchy ? "dt 1" : "dt 2") << " title '" << r.polygons << " polygons"
-       << (r.hierarchy ? "" : ", every occluder") << "'";
+       << (r.clusters    ? "dt 3"
+           : r.hierarchy ? "dt 1"
+                         : "dt 2")
+       << " title '" << r.polygons << " polygons"
+       << (r.clusters    ? ", clusters"
+           : r.hierarchy ? ""
+                         : ", every occluder")
+       << "'";
   }
   gp << "\n";
   dat.close();

@@ -47,6 +47,8 @@ luxbound_test(residual_scheme_test engine/solve/residual_scheme_test.cpp)
 luxbound_test(meets_targets_test engine/solve/meets_targets_test.cpp)
 luxbound_test(solver_hard_cases_test engine/solve/solver_hard_cases_test.cpp)
 luxbound_test(solver_linking_test engine/solve/solver_linking_test.cpp)
+luxbound_test(cluster_walk_test engine/solve/cluster_walk_test.cpp)
+luxbound_test(cluster_linking_test engine/solve/cluster_linking_test.cpp)
 luxbound_test(bound_validity_sweep_test engine/bounds/bound_validity_sweep_test.cpp)
 luxbound_test(concavity_counterexample_test engine/bounds/concavity_counterexample_test.cpp)
 

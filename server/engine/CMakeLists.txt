@@ -25,6 +25,7 @@ add_library(luxbound_engine
   src/luminaire/segment_visibility.cpp
   src/luminaire/direct_light.cpp
   src/solve/knapsack.cpp
+  src/solve/cluster_walk.cpp
   src/solve/leaf_gathering.cpp
   src/solve/linear_field.cpp
   src/solve/element_grid.cpp

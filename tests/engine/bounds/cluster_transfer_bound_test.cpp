@@ -164,7 +164,7 @@ TEST(ClusterTransferBound, UnoccludedBoundsHoldForRandomClusterPairs) {
     const SourceCluster source = source_of(pair.source);
     const ClusterTree receiver_tree(pointers(pair.receiver));
     const ClusterTransferBound cluster =
-        cluster_transfer_bound(ReceiverRegion::cluster(receiver_tree.root()), source);
+        cluster_transfer_bound(ClusterReceiver::cluster(receiver_tree.root()), source);
     if (!cluster.separated) continue;
     ++separated;
     auto check = [&](const Vec3& x, const Vec3& n, double bound, const char* kind) {
@@ -178,7 +178,7 @@ TEST(ClusterTransferBound, UnoccludedBoundsHoldForRandomClusterPairs) {
     };
     for (const ConvexPolygon& r : pair.receiver) {
       const ClusterTransferBound element =
-          cluster_transfer_bound(ReceiverRegion::polygon(r), source);
+          cluster_transfer_bound(ClusterReceiver::polygon(r), source);
       ASSERT_TRUE(element.separated);  // inside the receiver cluster's box
       EXPECT_LE(element.unoccluded, cluster.unoccluded * (1 + 1e-12));
       for (const Vec3& x : sample_points(r, 6)) {
@@ -261,7 +261,7 @@ TEST(ClusterTransferBound, VisibleBoundsHoldWithOccludersBetween) {
     const ClusterTree receiver_tree(pointers(pair.receiver));
     const auto occluders = occluders_between(g, receiver_tree.root().box, source.box, 6);
     const ClusterTransferBound cluster =
-        cluster_transfer_bound(ReceiverRegion::cluster(receiver_tree.root()), source);
+        cluster_transfer_bound(ClusterReceiver::cluster(receiver_tree.root()), source);
     if (!cluster.separated) continue;
     for (const ConvexPolygon& r : pair.receiver) {
       const Vec3 x = sample_points(r, 2)[g.integer(0, 5)];
@@ -306,7 +306,7 @@ TEST(ClusterTransferBound, TouchingOrOverlappingBoxesClaimNothing) {
   const ClusterTree ta(pointers(a));
   for (const auto* other : {&touching, &overlapping}) {
     const ClusterTransferBound b =
-        cluster_transfer_bound(ReceiverRegion::cluster(ta.root()), source_of(*other));
+        cluster_transfer_bound(ClusterReceiver::cluster(ta.root()), source_of(*other));
     EXPECT_FALSE(b.separated);
     EXPECT_EQ(b.unoccluded, 1e300);
     EXPECT_EQ(b.visible, 1e300);
@@ -325,7 +325,7 @@ TEST(ClusterTransferBound, ClustersFacingAwayTransferNothing) {
     const auto s = random_cluster(g, dir * 10, 1, 5, Normals::kToward, dir);
     const ClusterTree tr(pointers(r));
     const ClusterTransferBound b =
-        cluster_transfer_bound(ReceiverRegion::cluster(tr.root()), source_of(s));
+        cluster_transfer_bound(ClusterReceiver::cluster(tr.root()), source_of(s));
     ASSERT_TRUE(b.separated);
     EXPECT_EQ(b.unoccluded, 0) << trial;
     for (const ConvexPolygon& p : r)
@@ -361,9 +361,9 @@ TEST(ClusterTransferBound, FarAwayTheBoundsStayWithinAModestFactor) {
           if (i == 0) element_exact = std::max(element_exact, e);
         }
       const double element_ratio =
-          cluster_transfer_bound(ReceiverRegion::polygon(r[0]), source).unoccluded / element_exact;
+          cluster_transfer_bound(ClusterReceiver::polygon(r[0]), source).unoccluded / element_exact;
       const double cluster_ratio =
-          cluster_transfer_bound(ReceiverRegion::cluster(tr.root()), source).unoccluded /
+          cluster_transfer_bound(ClusterReceiver::cluster(tr.root()), source).unoccluded /
           cluster_exact;
       std::printf("  %6.0f  %8.3f %8.3f %8.3f\n", d, point_ratio, element_ratio, cluster_ratio);
       for (double ratio : {point_ratio, element_ratio, cluster_ratio}) EXPECT_GE(ratio, 1);

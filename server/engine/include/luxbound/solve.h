@@ -68,6 +68,9 @@ enum class StopReason {
 struct SolveStats {
   int64_t elements = 0, links = 0, form_factor_evaluations = 0, shaft_tests = 0;
   int refinement_rounds = 0;
+  // With SolveOptions::cluster_linking: the links (counted in `links`) that still join a
+  // receiver to a whole cluster, and how many were opened by refinement.
+  int64_t cluster_links = 0, cluster_links_opened = 0;
   double seconds_total = 0, seconds_refine = 0, seconds_iterate = 0;
   // The process's peak resident memory when the solve ended (Linux VmHWM; 0 where unknown).
   // It covers the whole process, so in a server it includes other jobs.
@@ -106,6 +109,11 @@ struct SolveOptions {
   // the occluder hierarchy (the solver before it, kept for side-by-side benchmarks). Fewer
   // candidates can only remove occluders proven to block nothing; the ranges hold either way.
   bool test_every_occluder = false;
+  // Link each receiver to clusters of sources where their transfer bound is small, instead of
+  // to every source polygon (issue 14, server/engine/README.md "Clusters"): a cluster link
+  // gathers [0, its bound] times its members' radiosity ceiling, and refinement opens it where
+  // it matters. Off by default; turns the residual scheme off (it does not see such links).
+  bool cluster_linking = false;
 };
 
 // The relative width (width / upper) a range must meet when the targets give neither width.

@@ -71,21 +71,21 @@ double box_distance(const Box& a, const Box& b) {
 
 }  // namespace
 
-ReceiverRegion ReceiverRegion::point(const Vec3& x, const Vec3& unit_normal) {
-  ReceiverRegion r;
+ClusterReceiver ClusterReceiver::point(const Vec3& x, const Vec3& unit_normal) {
+  ClusterReceiver r;
   r.box.add(x);
   r.cone = {unit_normal, 0};
   return r;
 }
 
-ReceiverRegion ReceiverRegion::polygon(const ConvexPolygon& p) {
-  ReceiverRegion r;
+ClusterReceiver ClusterReceiver::polygon(const ConvexPolygon& p) {
+  ClusterReceiver r;
   for (const Vec3& v : p.vertices) r.box.add(v);
   r.cone = {p.normal, 0};
   return r;
 }
 
-ClusterTransferBound cluster_transfer_bound(const ReceiverRegion& receiver,
+ClusterTransferBound cluster_transfer_bound(const ClusterReceiver& receiver,
                                             const SourceCluster& source) {
   ClusterTransferBound out;
   const double d = box_distance(receiver.box, source.box);
@@ -137,7 +137,7 @@ double box_projected_solid_angle(const Vec3& x, const Vec3& n, const Box& box) {
 
 ClusterTransferBound point_cluster_transfer_bound(const Vec3& x, const Vec3& n,
                                                   const SourceCluster& source) {
-  ClusterTransferBound out = cluster_transfer_bound(ReceiverRegion::point(x, n), source);
+  ClusterTransferBound out = cluster_transfer_bound(ClusterReceiver::point(x, n), source);
   if (!out.separated) return out;
   out.visible = std::min(out.unoccluded, box_projected_solid_angle(x, n, source.box));
   return out;

@@ -27,12 +27,12 @@
 namespace luxbound {
 
 // A set of receiving points: every point of `box`, each with any unit normal in `cone`.
-struct ReceiverRegion {
+struct ClusterReceiver {
   Box box;
   NormalCone cone;
-  static ReceiverRegion point(const Vec3& x, const Vec3& unit_normal);
-  static ReceiverRegion polygon(const ConvexPolygon& p);
-  static ReceiverRegion cluster(const ClusterNode& c) { return {c.box, c.cone}; }
+  static ClusterReceiver point(const Vec3& x, const Vec3& unit_normal);
+  static ClusterReceiver polygon(const ConvexPolygon& p);
+  static ClusterReceiver cluster(const ClusterNode& c) { return {c.box, c.cone}; }
 };
 
 struct SourceCluster {
@@ -53,7 +53,7 @@ struct ClusterTransferBound {
 };
 
 // For elements and clusters (and points, without the solid-angle bound).
-ClusterTransferBound cluster_transfer_bound(const ReceiverRegion& receiver,
+ClusterTransferBound cluster_transfer_bound(const ClusterReceiver& receiver,
                                             const SourceCluster& source);
 
 // For a calculation point at `x` with unit normal `n`: both bounds.

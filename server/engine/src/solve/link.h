@@ -28,4 +28,13 @@ struct Link {
   }
 };
 
+// A link from a receiver (element or point) to a whole cluster of source polygons
+// (src/hierarchy/cluster_tree.h): its form factor, summed over the members, is in [0, f_max]
+// at every point of the receiver (src/bounds/cluster_transfer_bound.h).
+struct ClusterLink {
+  int receiver = -1;  // element index, or point index for point links
+  int node = -1;      // cluster tree node
+  double f_max = 0;
+};
+
 }  // namespace luxbound

@@ -8,12 +8,14 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <new>
 #include <numeric>
 #include <optional>
 #include <set>
+#include <tuple>
 
 #include "absl/strings/str_cat.h"
 #include "luxbound/form_factor.h"
@@ -21,9 +23,12 @@
 #include "luxbound/solve.h"
 #include "oneapi/tbb/parallel_for.h"
 #include "oneapi/tbb/task_arena.h"
+#include "src/bounds/cluster_transfer_bound.h"
 #include "src/bounds/kernel_derivatives.h"
+#include "src/hierarchy/cluster_tree.h"
 #include "src/hierarchy/element_tree.h"
 #include "src/luminaire/direct_light.h"
+#include "src/solve/cluster_walk.h"
 #include "src/solve/knapsack.h"
 #include "src/solve/leaf_gathering.h"
 #include "src/solve/link.h"
@@ -60,6 +65,12 @@ constexpr int64_t kMaxReservedLinks = int64_t{1} << 25;
 // Links are computed in batches of about this many (initial links, and each round's new
 // links), with cancel (and, while linking, budget) checks between them.
 constexpr size_t kLinkBatch = 1024;
+// With cluster linking, the form factor each receiver may leave in cluster links at first
+// (their bounds' sum), and the share of a cluster link's bound its opening may leave.
+constexpr double kInitialClusterShare = 0.02;
+constexpr double kOpenedClusterShare = 0.25;
+// Cluster walks per batch of initial links, so that cancel and budget checks stay frequent.
+constexpr int kMaxWalksPerBatch = 64;
 
 struct OutputPoint {
   std::string id;
@@ -115,6 +126,23 @@ class Solver {
   // Links every root receiver and calculation point to every source (CANCELLED when asked).
   absl::Status link_initial();
   std::span<const Vec3> receiver_shape(const Link& l, bool point) const;
+  // With cluster linking: the walk of the source clusters from `nodes` for a receiver root
+  // element (or point), leaving at most `share` of form factor in cluster links, which it
+  // installs; returns the source roots to link one by one.
+  std::vector<int> walk_sources(int receiver, bool point, std::span<const int> nodes, double share);
+  // Opens the cluster links chosen by a refinement round; false when none was.
+  bool open_cluster_links(const std::vector<std::pair<int, bool>>& chosen);
+  double cluster_share(const ClusterLink& c) const {
+    return c.f_max * clusters_->nodes()[c.node].b_max;
+  }
+  // Sets the clusters' radiosity bounds from their members' roots: (b_min, b_max) of a root.
+  template <class Get>
+  void update_cluster_radiosity(const Get& radiosity_of_root) {
+    std::vector<double> lo(cluster_root_.size()), hi(cluster_root_.size());
+    for (size_t m = 0; m < cluster_root_.size(); ++m)
+      std::tie(lo[m], hi[m]) = radiosity_of_root(cluster_root_[m]);
+    clusters_->set_radiosity(lo, hi);
+  }
   // A root link's candidate occluders: the BVH's polygons in boxes its shaft may meet.
   std::vector<int> initial_candidates(const OccluderBvh& bvh, const Link& l, bool point) const;
   void compute_link(Link& l, const std::vector<int>& parent_candidates, bool point) const;
@@ -124,7 +152,7 @@ class Solver {
   // A coarser residual grid between rounds than for the answer (MATH.md 6d's m).
   void apply_residual_scheme(int grid);
   bool residual_scheme() const {
-    return targets_.scheme == Scheme::kResidual && guaranteed_ && !linking_stop_;
+    return targets_.scheme == Scheme::kResidual && guaranteed_ && !linking_stop_ && !clusters_;
   }
   Range point_range(size_t p) const;  // irradiance at output point p, lux
   // Luminaires (issue 15): their direct light at the output points, and over every element
@@ -186,6 +214,14 @@ class Solver {
   std::vector<int> wanted_surfaces_;
   std::vector<bool> wanted_surface_;
   std::vector<Link> links_, point_links_;
+  // Cluster linking (SolveOptions::cluster_linking): the tree over the source roots (null when
+  // off), each member's root element, the occluder hierarchy kept for opening cluster links,
+  // and the cluster links with their per-receiver lists (indices; opened ones leave the list).
+  std::unique_ptr<ClusterTree> clusters_;
+  std::vector<int> cluster_root_;
+  std::unique_ptr<OccluderBvh> bvh_;
+  std::vector<ClusterLink> cluster_links_, cluster_point_links_;
+  std::vector<std::vector<int>> cluster_links_into_, cluster_links_of_point_;
   std::vector<std::vector<int>> links_into_;      // per element, indices into links_
   std::vector<std::vector<int>> links_of_point_;  // per point, indices into point_links_
   // Receivers left without links when the budget ran out during the initial linking: each may
@@ -194,8 +230,8 @@ class Solver {
   std::optional<StopReason> linking_stop_;
   double b_ceiling_ = 0;     // sup of B over the scene, E_max / (1 - rho_max) (MATH.md 4)
   LeafGathering gathering_;  // per leaf, what it gathers through links with linear bounds
-  std::vector<Range> residual_points_;  // per point, the residual scheme's range (or none)
-  std::unique_ptr<DirectLight> direct_;  // null without luminaires
+  std::vector<Range> residual_points_;         // per point, the residual scheme's range (or none)
+  std::unique_ptr<DirectLight> direct_;        // null without luminaires
   std::vector<ElementDirect> element_direct_;  // per element once update_direct() ran
   std::vector<Range> element_direct_mean_;     // the range of its mean over each element
   std::vector<Range> point_direct_;            // per output point
@@ -378,12 +414,96 @@ std::vector<int> Solver::initial_candidates(const OccluderBvh& bvh, const Link& 
   return out;
 }
 
+std::vector<int> Solver::walk_sources(int receiver, bool point, std::span<const int> nodes,
+                                      double share) {
+  const auto& el = tree_.elements();
+  // Visible bounds: every source is a normal surface, so the members block light themselves.
+  std::function<double(const ClusterNode&)> bound;
+  if (point) {
+    const Vec3 x = points_[receiver].position, n = points_[receiver].normal;
+    bound = [x, n](const ClusterNode& c) {
+      const ClusterTransferBound b = point_cluster_transfer_bound(x, n, SourceCluster::of(c));
+      return b.separated ? b.visible : -1.0;
+    };
+  } else {
+    const ClusterReceiver region = ClusterReceiver::polygon(el[receiver].poly);
+    bound = [region](const ClusterNode& c) {
+      const ClusterTransferBound b = cluster_transfer_bound(region, SourceCluster::of(c));
+      return b.separated ? b.visible : -1.0;
+    };
+  }
+  const ClusterWalk walk = walk_clusters(*clusters_, nodes, share, bound);
+  auto& table = point ? cluster_point_links_ : cluster_links_;
+  auto& lists = point ? cluster_links_of_point_ : cluster_links_into_;
+  for (const auto& [node, f_max] : walk.clusters) {
+    lists[receiver].push_back(static_cast<int>(table.size()));
+    table.push_back({receiver, node, f_max});
+  }
+  std::vector<int> out;
+  for (int m : walk.members) out.push_back(cluster_root_[m]);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool Solver::open_cluster_links(const std::vector<std::pair<int, bool>>& chosen) {
+  auto& el = tree_.elements();
+  // Walk below each chosen link (sequentially: the walks install their cluster links, which
+  // only add to what a receiver gathers until the opened link leaves its list below).
+  std::vector<Link> batch;
+  std::vector<char> batch_point;
+  std::vector<std::pair<int, bool>> opened;
+  for (const auto& [index, point] : chosen) {
+    if (!budget_left(static_cast<int64_t>(batch.size()))) break;
+    const ClusterLink c = point ? cluster_point_links_[index] : cluster_links_[index];
+    const int top = c.node;
+    for (int s : walk_sources(c.receiver, point, std::span<const int>(&top, 1),
+                              kOpenedClusterShare * c.f_max)) {
+      if (point || el[c.receiver].root_polygon != el[s].root_polygon) {
+        batch.push_back(Link::between(c.receiver, s));
+        batch_point.push_back(point);
+      }
+    }
+    opened.push_back({index, point});
+  }
+  if (opened.empty()) return false;
+  stats_.cluster_links_opened += static_cast<int64_t>(opened.size());
+  for (size_t first = 0; first < batch.size(); first += kLinkBatch) {
+    if (cancelled()) return true;  // the opened links are still listed: ranges stay valid
+    const size_t count = std::min(kLinkBatch, batch.size() - first);
+    parallel(count, [&](size_t k) {
+      Link& l = batch[first + k];
+      compute_link(l, initial_candidates(*bvh_, l, batch_point[first + k]), batch_point[first + k]);
+    });
+  }
+  // Only now, with their replacements computed, do the opened links leave their lists.
+  for (const auto& [index, point] : opened) {
+    const ClusterLink& c = point ? cluster_point_links_[index] : cluster_links_[index];
+    auto& list = point ? cluster_links_of_point_[c.receiver] : cluster_links_into_[c.receiver];
+    list.erase(std::remove(list.begin(), list.end(), index), list.end());
+  }
+  links_into_.resize(el.size());
+  for (size_t i = 0; i < batch.size(); ++i) {
+    Link& l = batch[i];
+    if (l.f_max <= 0) continue;
+    if (batch_point[i]) {
+      links_of_point_[l.receiver].push_back(static_cast<int>(point_links_.size()));
+      point_links_.push_back(std::move(l));
+    } else {
+      gathering_.mark_changed(l.receiver);
+      links_into_[l.receiver].push_back(static_cast<int>(links_.size()));
+      links_.push_back(std::move(l));
+    }
+  }
+  return true;
+}
+
 absl::Status Solver::link_initial() {
   auto& el = tree_.elements();
   std::vector<std::pair<int, const ConvexPolygon*>> occluding;
   for (int r : tree_.roots())
     if (el[r].is_occluder) occluding.push_back({r, &el[r].poly});
-  const OccluderBvh bvh(occluding);
+  bvh_ = std::make_unique<OccluderBvh>(occluding);
+  const OccluderBvh& bvh = *bvh_;
   links_into_.assign(el.size(), {});
   links_of_point_.assign(points_.size(), {});
   unlinked_root_.assign(el.size(), false);
@@ -404,6 +524,14 @@ absl::Status Solver::link_initial() {
     if (el[r].is_source) sources.push_back(r);
     if (el[r].is_source || wanted_surface_[el[r].surface]) receivers.push_back(r);
   }
+  if (options_.cluster_linking && !sources.empty()) {
+    std::vector<const ConvexPolygon*> polygons;
+    for (int s : sources) polygons.push_back(&el[s].poly);
+    clusters_ = std::make_unique<ClusterTree>(polygons);
+    cluster_root_ = sources;
+    cluster_links_into_.assign(el.size(), {});
+    cluster_links_of_point_.assign(points_.size(), {});
+  }
   // Each receiver with all of its sources, in batches of kLinkBatch links. Before each batch
   // the cancel flag and the budget (its links at the last batch's rate) are checked; once the
   // budget is spent the receivers left, and the one cut off, keep valid ranges through
@@ -412,6 +540,22 @@ absl::Status Solver::link_initial() {
                       std::vector<bool>& unlinked, std::vector<Link>& table,
                       std::vector<std::vector<int>>& lists) -> absl::Status {
     if (sources.empty()) return absl::OkStatus();
+    // Each receiver's sources: all of them, or with clusters those its walk leaves to link one
+    // by one (the walk installs its cluster links), walked once when the batches reach it.
+    int walked_receiver = -1;
+    std::vector<int> walked;
+    int walks = 0;  // in the batch being filled: at most kMaxWalksPerBatch between checks
+    auto sources_for = [&](size_t k) -> const std::vector<int>& {
+      if (!clusters_) return sources;
+      if (static_cast<int>(k) != walked_receiver) {
+        walked_receiver = static_cast<int>(k);
+        const int top = 0;
+        walked = walk_sources(receiver_of(k), point, std::span<const int>(&top, 1),
+                              kInitialClusterShare);
+        ++walks;
+      }
+      return walked;
+    };
     std::vector<Link> batch;
     // The next (receiver, source) pair to link; a large receiver spans several batches.
     size_t next = 0, next_source = 0;
@@ -421,12 +565,19 @@ absl::Status Solver::link_initial() {
         break;
       }
       batch.clear();
+      walks = 0;
       size_t end = next, end_source = next_source;
-      while (end < count && batch.size() < kLinkBatch) {
+      while (end < count && batch.size() < kLinkBatch && walks < kMaxWalksPerBatch) {
+        const std::vector<int>& list = sources_for(end);
+        if (end_source >= list.size()) {  // a receiver its clusters cover entirely
+          end_source = 0;
+          ++end;
+          continue;
+        }
         const int r = receiver_of(end);
-        const int s = sources[end_source];
+        const int s = list[end_source];
         if (point || el[r].root_polygon != el[s].root_polygon) batch.push_back(Link::between(r, s));
-        if (++end_source == sources.size()) {
+        if (++end_source == list.size()) {
           end_source = 0;
           ++end;
         }
@@ -539,6 +690,11 @@ void Solver::iterate_bounds(double tolerance) {
   std::vector<Radiosity> radiosity(el.size());
   auto snapshot = [&] {
     parallel(el.size(), [&](size_t i) { radiosity[i] = {el[i].b_min, el[i].b_max, el[i].b_est}; });
+    if (clusters_) {
+      update_cluster_radiosity([&](int root) {
+        return std::pair{radiosity[root].b_min, radiosity[root].b_max};
+      });
+    }
   };
   snapshot();
   // Jacobi sweeps: every leaf gathers from the previous iterate, so the order of the leaves,
@@ -563,6 +719,15 @@ void Solver::iterate_bounds(double tolerance) {
           for (size_t g = first_gather[a]; g < first_gather[a + 1]; ++g) {
             const ConstantGather& l = gathers[g];
             constant(radiosity[l.source], l.f_min, l.f_max, l.f_est);
+          }
+          // Cluster links: F in [0, f_max] from radiosity up to the members' ceiling; they
+          // leave the estimate out.
+          if (static_cast<size_t>(a) < cluster_links_into_.size()) {
+            for (int ci : cluster_links_into_[a]) {
+              const ClusterLink& c = cluster_links_[ci];
+              const ClusterNode& node = clusters_->nodes()[c.node];
+              constant(Radiosity{node.b_min, node.b_max, 0}, 0, c.f_max, 0);
+            }
           }
         }
         for (const GatherTerm& t : gathering_.terms(leaves[k])) affine(radiosity[t.source], t);
@@ -740,6 +905,12 @@ Range Solver::point_range(size_t p) const {
     r.estimate += l.f_est * s.b_est;
     items.push_back({s.b_max, l.f_min, l.f_max});
   }
+  if (p < cluster_links_of_point_.size()) {
+    for (int ci : cluster_links_of_point_[p]) {
+      const ClusterLink& c = cluster_point_links_[ci];
+      items.push_back({clusters_->nodes()[c.node].b_max, 0, c.f_max});
+    }
+  }
   if (unlinked_point_[p]) items.push_back({b_ceiling_, 0, 1});  // it may see any source
   r.upper = std::max(r.lower, knapsack_upper(items).value);
   if (p < residual_points_.size()) {  // both ranges hold: so does their intersection
@@ -785,7 +956,8 @@ void Solver::update_direct() {
     d.range = r.at_points;
     element_direct_mean_[first + k] = r.mean;
     for (size_t v = 0; v < e.poly.vertices.size() && v < 4; ++v)
-      d.at_vertex[v] = direct_->at_point(e.poly.vertices[v], e.poly.normal, e.root_polygon).estimate;
+      d.at_vertex[v] =
+          direct_->at_point(e.poly.vertices[v], e.poly.normal, e.root_polygon).estimate;
   });
 }
 
@@ -870,7 +1042,11 @@ SolveResult Solver::results() const {
   out.stats.form_factor_evaluations = form_factor_evaluations_.load();
   out.stats.shaft_tests = shaft_tests_.load();
   out.stats.elements = static_cast<int64_t>(el.size());
-  out.stats.links = static_cast<int64_t>(links_.size() + point_links_.size());
+  // Cluster links still listed (opened ones stay in their tables, off every list).
+  for (const auto* lists : {&cluster_links_into_, &cluster_links_of_point_})
+    for (const std::vector<int>& list : *lists) out.stats.cluster_links += list.size();
+  out.stats.links =
+      static_cast<int64_t>(links_.size() + point_links_.size()) + out.stats.cluster_links;
   return out;
 }
 
@@ -882,7 +1058,9 @@ std::optional<StopReason> Solver::spent_budget(int64_t planned_links) const {
   const Budget& b = targets_.budget;
   const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
   const int64_t elements = static_cast<int64_t>(tree_.elements().size());
-  const int64_t links = static_cast<int64_t>(links_.size() + point_links_.size()) + planned_links;
+  const int64_t links = static_cast<int64_t>(links_.size() + point_links_.size() +
+                                             cluster_links_.size() + cluster_point_links_.size()) +
+                        planned_links;
   // Memory: the growth since the last measurement, estimated from the big tables (each
   // element has its vertices, link list and gather terms, each link a few candidates, a list
   // entry, its packed copy for the bound sweeps and, with linear bounds, a copy of them; the
@@ -1036,6 +1214,7 @@ bool Solver::refine_round(const SolveResult& current) {
   std::set<std::string> unmet_grid_ids;
   for (int g : unmet_grids) unmet_grid_ids.insert(current.grids[g].id);
   std::vector<Split> splits;
+  std::vector<std::pair<int, bool>> opens;  // cluster links to open: (index, point)
   int mesh_splits = 0;
   for (size_t p = 0; p < points_.size(); ++p) {
     const bool unmet = points_[p].grid < 0
@@ -1054,11 +1233,23 @@ bool Solver::refine_round(const SolveResult& current) {
       total += share;
       u.push_back({share, li});
     }
+    if (p < cluster_links_of_point_.size()) {
+      for (int ci : cluster_links_of_point_[p]) {  // its whole width is refinable
+        const double share = cluster_share(cluster_point_links_[ci]);
+        worst = std::max(worst, share);
+        total += share;
+        u.push_back({share, -1 - ci});
+      }
+    }
     // Only when refining the point's links would narrow its range noticeably; otherwise its
     // width comes from the sources' radiosity bounds, which importance refines.
     if (!(total >= kPointShare * range.width())) continue;
     for (auto [unc, li] : u) {
       if (!(unc >= 0.25 * worst) || !budget_left(3 * splits.size())) continue;
+      if (li < 0) {
+        opens.push_back({-1 - li, true});
+        continue;
+      }
       if (auto sp = plan_point_split(li)) splits.push_back(*sp);
     }
   }
@@ -1073,6 +1264,16 @@ bool Solver::refine_round(const SolveResult& current) {
     if (!(link_score[i] > 0)) continue;
     largest = std::max(largest, link_score[i]);
     scored.push_back({link_score[i], static_cast<int>(i)});
+  }
+  // Cluster links into elements, after the element links in the ranking's indices.
+  const int cluster_base = static_cast<int>(links_.size());
+  for (size_t e = 0; e < cluster_links_into_.size(); ++e) {
+    for (int ci : cluster_links_into_[e]) {
+      const double score = weight[e] * cluster_share(cluster_links_[ci]);
+      if (!(score > 0)) continue;
+      largest = std::max(largest, score);
+      scored.push_back({score, cluster_base + ci});
+    }
   }
   // Leaves under links with linear bounds: splitting the leaf narrows what it gathers from
   // those links without new links (index -1 - leaf in the ranking).
@@ -1132,6 +1333,10 @@ bool Solver::refine_round(const SolveResult& current) {
   for (size_t k = 0; k < scored.size() && k < cap; ++k) {
     if ((scored[k].first < largest / 8 && k >= floor_count) || !budget_left(3 * splits.size()))
       break;
+    if (scored[k].second >= cluster_base) {
+      opens.push_back({scored[k].second - cluster_base, false});
+      continue;
+    }
     if (scored[k].second < 0) {
       const int leaf = -1 - scored[k].second;
       if (tree_.elements()[leaf].poly.diameter >= options_.min_element_size_m &&
@@ -1143,8 +1348,9 @@ bool Solver::refine_round(const SolveResult& current) {
     if (auto sp = plan_element_split(scored[k].second)) splits.push_back(*sp);
   }
   apply_splits(splits);
+  const bool opened = open_cluster_links(opens);
   stats_.seconds_refine += std::chrono::duration<double>(Clock::now() - t0).count();
-  return !splits.empty() || mesh_splits > 0;
+  return !splits.empty() || mesh_splits > 0 || opened;
 }
 
 // Importance of each element (MATH.md 5, "model only what a scene needs"): how much one lux of
