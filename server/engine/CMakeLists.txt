@@ -10,6 +10,7 @@ add_library(luxbound_engine
   src/bounds/kernel_derivatives.cpp
   src/bounds/geometric_bound.cpp
   src/bounds/form_factor_bounds.cpp
+  src/bounds/cluster_transfer_bound.cpp
   src/visibility/shaft.cpp
   src/visibility/occluder_bvh.cpp
   src/visibility/point_occlusion.cpp
@@ -18,10 +19,13 @@ add_library(luxbound_engine
   src/visibility/ray_scene.cpp
   src/visibility/scene_closure.cpp
   src/hierarchy/element_tree.cpp
+  src/hierarchy/normal_cone.cpp
+  src/hierarchy/cluster_tree.cpp
   src/luminaire/luminaire_geometry.cpp
   src/luminaire/segment_visibility.cpp
   src/luminaire/direct_light.cpp
   src/solve/knapsack.cpp
+  src/solve/cluster_walk.cpp
   src/solve/leaf_gathering.cpp
   src/solve/linear_field.cpp
   src/solve/element_grid.cpp
