@@ -66,4 +66,8 @@ gtest_discover_tests(cornell_reference_test DISCOVERY_TIMEOUT 60)
 
 # Luminaires (issue 15): direct light from photometric distributions.
 luxbound_test(direct_light_test engine/luminaire/direct_light_test.cpp)
+luxbound_test(area_direct_light_test engine/luminaire/area_direct_light_test.cpp)
+luxbound_test(opening_pieces_test engine/luminaire/opening_pieces_test.cpp)
+luxbound_test(luminaire_geometry_test engine/luminaire/luminaire_geometry_test.cpp)
+luxbound_test(area_opening_check_test engine/luminaire/area_opening_check_test.cpp)
 luxbound_test(luminaire_solve_test engine/solve/luminaire_solve_test.cpp)

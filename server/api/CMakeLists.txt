@@ -6,6 +6,7 @@ add_library(luxbound_api STATIC
   scene_json.cpp
   json_shape.cpp
   scene_validation.cpp
+  area_model_check.cpp
   scene_conversion.cpp
   result_conversion.cpp
   result_from_proto.cpp

@@ -88,6 +88,10 @@ absl::StatusOr<Luminaire> to_engine_luminaire(const v1::Luminaire& in, const std
   out.multiplier = or_default(in.multiplier(), 1.0) * photometry::tilt_factor(*file, tilt);
   out.model = in.model() == v1::Luminaire::MODEL_AREA ? LuminaireModel::kArea
                                                       : LuminaireModel::kPoint;
+  // AREA's opening (validation refused the shapes it cannot use).
+  const photometry::LuminousOpening& o = file->opening;
+  if (o.shape == photometry::OpeningShape::kRectangle) out.opening = {o.length_m, o.width_m, false};
+  if (o.shape == photometry::OpeningShape::kDisk) out.opening = {o.length_m, o.length_m, true};
   return out;
 }
 

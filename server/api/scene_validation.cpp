@@ -18,6 +18,7 @@
 #include "luxbound/photometry/photometry.h"
 #include "luxbound/polygon.h"
 #include "luxbound/vec3.h"
+#include "server/api/area_model_check.h"
 #include "server/api/scene_limits.h"
 
 namespace luxbound::api {
@@ -373,7 +374,7 @@ void check_luminaires(Violations& out, const v1::Scene& scene) {
     if (!v1::Luminaire::Model_IsValid(l.model())) {
       out.add(path + ".model", absl::StrCat(l.model(), " is not a valid model"));
     } else if (l.model() == v1::Luminaire::MODEL_AREA) {
-      out.add(path + ".model", "MODEL_AREA is not implemented yet: use MODEL_POINT");
+      if (auto problem = area_model_problem(l)) out.add(path + ".model", *problem);
     }
   }
   const double m = scene.maintenance_factor();

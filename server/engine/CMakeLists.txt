@@ -21,6 +21,9 @@ add_library(luxbound_engine
   src/luminaire/luminaire_geometry.cpp
   src/luminaire/segment_visibility.cpp
   src/luminaire/direct_light.cpp
+  src/luminaire/area_direct_light.cpp
+  src/luminaire/opening_pieces.cpp
+  src/luminaire/area_opening_check.cpp
   src/solve/knapsack.cpp
   src/solve/leaf_gathering.cpp
   src/solve/linear_field.cpp

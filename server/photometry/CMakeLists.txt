@@ -6,6 +6,7 @@ add_library(luxbound_photometry
   src/symmetry_expansion.cpp
   src/ies_parser.cpp
   src/ldt_parser.cpp
+  src/luminous_opening.cpp
   src/photometric_summary.cpp
 )
 target_include_directories(luxbound_photometry PUBLIC include PRIVATE .)

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "absl/strings/str_cat.h"
 #include "server/api/scene_json.h"
 #include "server/api/scene_limits.h"
 
@@ -246,12 +247,43 @@ TEST(ValidateScene, LuminaireProblemsHaveTheirFieldPaths) {
           "luminaires[2].ldt: line 1: the file ends before line 2",
           "luminaires[2].c0: is parallel to aim: the C0 plane must be off the nadir axis",
           "luminaires[2].multiplier: -1 is negative, must be > 0 (0 means 1)",
-          "luminaires[2].model: MODEL_AREA is not implemented yet: use MODEL_POINT",
           "luminaires[3]: has no photometry: set ies or ldt (in scene files also ies_file or "
           "ldt_file)",
           "luminaires[4].ies_file: is a file path, which only the luxbound command line reads: "
           "send the file's text in ies",
           "maintenance_factor: 1.5 is outside (0, 1] (0 means 1)"));
+}
+
+// MODEL_AREA takes the file's flat opening; a file without one, or with a shape that is not
+// flat, is refused at the model with what the file says.
+TEST(ValidateScene, AreaModelNeedsAFlatOpeningOfNonZeroArea) {
+  auto with_opening = [](const std::string& dims) {
+    return absl::StrCat("IESNA:LM-63-2002\nTILT=NONE\n1 1000 1 3 1 1 2 ", dims,
+                        "\n1 1 1\n0 45 90\n0\n100 80 0\n");
+  };
+  v1::Scene scene;
+  int n = 0;
+  for (const std::string dims : {"0.6 0.6 0", "-0.2 0 0", "0 0 0", "-0.2 0 0.1", "0.5 0 0"}) {
+    auto* l = scene.add_luminaires();
+    l->set_id(absl::StrCat("area", n++));
+    l->set_ies(with_opening(dims));
+    l->set_model(v1::Luminaire::MODEL_AREA);
+  }
+  auto* point = scene.add_luminaires();
+  point->set_id("point");
+  point->set_ies(kGoodIes);  // 0 0 0: no opening, which POINT does not need
+  point->set_model(v1::Luminaire::MODEL_POINT);
+  EXPECT_THAT(
+      lines(validate_scene(scene)),
+      ElementsAre("luminaires[2].model: MODEL_AREA needs a luminous opening, but the file's "
+                  "luminous opening (width, length, height) is a point (width, length and "
+                  "height 0): use MODEL_POINT",
+                  "luminaires[3].model: MODEL_AREA supports flat rectangles and disks only; the "
+                  "file's luminous opening (width, length, height) is width -0.2 m, length 0 m, "
+                  "height 0.1 m: not flat (height is not 0): use MODEL_POINT",
+                  "luminaires[4].model: MODEL_AREA needs a luminous opening, but the file's "
+                  "luminous opening (width, length, height) is width 0.5 m, length 0 m, height "
+                  "0 m: zero area: use MODEL_POINT"));
 }
 
 }  // namespace

@@ -12,3 +12,4 @@ luxbound_photometry_test(intensity_distribution_test intensity_distribution_test
 luxbound_photometry_test(ies_parser_test ies_parser_test.cpp)
 luxbound_photometry_test(ldt_parser_test ldt_parser_test.cpp)
 luxbound_photometry_test(photometric_summary_test photometric_summary_test.cpp)
+luxbound_photometry_test(luminous_opening_test luminous_opening_test.cpp)

@@ -95,6 +95,21 @@ TEST(IesParserTest, RotationalSymmetry) {
   EXPECT_EQ(p->name, "test panel");
   EXPECT_DOUBLE_EQ(p->rated_lamp_flux_lm, 1000);
   EXPECT_DOUBLE_EQ(p->opening.width_m, 0.6);
+  EXPECT_EQ(p->opening.shape, OpeningShape::kRectangle);
+}
+
+TEST(IesParserTest, TheOpeningsSignsGiveItsShape) {
+  IesFile f;
+  f.width = -0.25;
+  f.length = 0;
+  const auto disk = parse_ies(f.text());
+  ASSERT_TRUE(disk.ok()) << disk.status();
+  EXPECT_EQ(disk->opening.shape, OpeningShape::kDisk);
+  EXPECT_DOUBLE_EQ(disk->opening.length_m, 0.25);
+  f.height = 0.1;  // a vertical cylinder
+  EXPECT_EQ(parse_ies(f.text())->opening.shape, OpeningShape::kUnsupported);
+  f.width = f.length = f.height = 0;
+  EXPECT_EQ(parse_ies(f.text())->opening.shape, OpeningShape::kNone);
 }
 
 TEST(IesParserTest, QuadrantSymmetryFoldsOntoTheFirstQuadrant) {

@@ -100,6 +100,7 @@ TEST(LdtParserTest, EverySymmetryExpandsToItsFold) {
       EXPECT_DOUBLE_EQ(p->rated_lamp_flux_lm, 2000);
       EXPECT_DOUBLE_EQ(p->opening.length_m, 0.15);
       EXPECT_TRUE(p->opening.circular);
+      EXPECT_EQ(p->opening.shape, OpeningShape::kDisk);
       EXPECT_EQ(p->name, "Test downlight");
     }
   }

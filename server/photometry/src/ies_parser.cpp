@@ -5,6 +5,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "luxbound/photometry/photometry.h"
+#include "src/luminous_opening.h"
 #include "src/number_tokens.h"
 #include "src/symmetry_expansion.h"
 
@@ -28,8 +29,8 @@ std::string version_of(std::string_view first_line) {
 
 absl::StatusOr<Photometry> parse_ies(std::string_view text) {
   if (text.size() > kMaxFileBytes) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("the file has ", text.size(), " bytes, more than the limit of ", kMaxFileBytes));
+    return absl::InvalidArgumentError(absl::StrCat(
+        "the file has ", text.size(), " bytes, more than the limit of ", kMaxFileBytes));
   }
   const std::vector<std::string_view> lines = split_lines(text);
   if (lines.empty()) return line_error(1, "the file is empty");
@@ -47,8 +48,9 @@ absl::StatusOr<Photometry> parse_ies(std::string_view text) {
     }
   }
   if (tilt_line == lines.size()) {
-    return line_error(static_cast<int>(lines.size()), "no TILT= line (the photometric data "
-                                                      "starts after one)");
+    return line_error(static_cast<int>(lines.size()),
+                      "no TILT= line (the photometric data "
+                      "starts after one)");
   }
   const int tilt_no = static_cast<int>(tilt_line + 1);
   std::string_view tilt = strip(lines[tilt_line]);
@@ -86,21 +88,23 @@ absl::StatusOr<Photometry> parse_ies(std::string_view text) {
   const auto multiplier = in.number("candela multiplier");
   if (!multiplier.ok()) return multiplier.status();
   if (!(*multiplier > 0))
-    return line_error(in.last_line(), absl::StrCat("candela multiplier: ", *multiplier, " must be > 0"));
+    return line_error(in.last_line(),
+                      absl::StrCat("candela multiplier: ", *multiplier, " must be > 0"));
   const auto n_vertical = in.integer("number of vertical angles", 2, kMaxAngles);
   if (!n_vertical.ok()) return n_vertical.status();
   const auto n_horizontal = in.integer("number of horizontal angles", 1, kMaxAngles);
   if (!n_horizontal.ok()) return n_horizontal.status();
   if (static_cast<int64_t>(*n_vertical) * *n_horizontal > kMaxValues) {
-    return line_error(in.last_line(), absl::StrCat(*n_vertical, " x ", *n_horizontal,
-                                              " candela values: more than the limit of ",
-                                              kMaxValues));
+    return line_error(in.last_line(),
+                      absl::StrCat(*n_vertical, " x ", *n_horizontal,
+                                   " candela values: more than the limit of ", kMaxValues));
   }
   const int type_line = in.line();
   const auto type = in.integer("photometric type", 1, 3);
   if (!type.ok()) return type.status();
   if (*type == 3) {
-    return line_error(type_line, "photometric type: 3 (type A) is not supported (types C and B are)");
+    return line_error(type_line,
+                      "photometric type: 3 (type A) is not supported (types C and B are)");
   }
   const auto units = in.integer("units type", 1, 2);
   if (!units.ok()) return units.status();
@@ -111,8 +115,7 @@ absl::StatusOr<Photometry> parse_ies(std::string_view text) {
     if (!d.ok()) return d.status();
     dims[i] = *d * unit;
   }
-  p.opening = {std::fabs(dims[0]), std::fabs(dims[1]), std::fabs(dims[2]),
-               dims[0] < 0 || dims[1] < 0};
+  p.opening = classify_ies_opening(dims[0], dims[1], dims[2]);
   const auto ballast = in.number("ballast factor");
   if (!ballast.ok()) return ballast.status();
   if (!(*ballast > 0))

@@ -5,6 +5,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "luxbound/photometry/photometry.h"
+#include "src/luminous_opening.h"
 #include "src/number_tokens.h"
 #include "src/symmetry_expansion.h"
 
@@ -12,13 +13,14 @@ namespace luxbound::photometry {
 
 absl::StatusOr<Photometry> parse_ldt(std::string_view text) {
   if (text.size() > kMaxFileBytes) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("the file has ", text.size(), " bytes, more than the limit of ", kMaxFileBytes));
+    return absl::InvalidArgumentError(absl::StrCat(
+        "the file has ", text.size(), " bytes, more than the limit of ", kMaxFileBytes));
   }
   const std::vector<std::string_view> lines = split_lines(text);
   auto field = [&](int line) -> absl::StatusOr<std::string_view> {
     if (line > static_cast<int>(lines.size()))
-      return line_error(static_cast<int>(lines.size()), absl::StrCat("the file ends before line ", line));
+      return line_error(static_cast<int>(lines.size()),
+                        absl::StrCat("the file ends before line ", line));
     return strip(lines[line - 1]);
   };
   auto integer = [&](int line, const std::string& name, int lo, int hi) -> absl::StatusOr<int> {
@@ -47,20 +49,18 @@ absl::StatusOr<Photometry> parse_ldt(std::string_view text) {
     return line_error(4, absl::StrCat("Mc: ", *mc, " must be a multiple of 4 for Isym 4"));
   if (const auto name = field(9); name.ok()) p.name = std::string(*name);
   double mm[9];
-  const char* names[9] = {"luminaire length", "luminaire width", "luminaire height",
-                          "luminous area length", "luminous area width", "luminous area height C0",
-                          "luminous area height C90", "luminous area height C180",
-                          "luminous area height C270"};
+  const char* names[9] = {
+      "luminaire length",         "luminaire width",           "luminaire height",
+      "luminous area length",     "luminous area width",       "luminous area height C0",
+      "luminous area height C90", "luminous area height C180", "luminous area height C270"};
   for (int i = 0; i < 9; ++i) {
     const auto v = number(13 + i, names[i]);
     if (!v.ok()) return v.status();
     if (*v < 0) return line_error(13 + i, absl::StrCat(names[i], ": ", *v, " is negative"));
     mm[i] = *v;
   }
-  p.opening.length_m = mm[3] / 1000;
-  p.opening.width_m = (mm[4] > 0 ? mm[4] : mm[3]) / 1000;
-  p.opening.height_m = (mm[5] + mm[6] + mm[7] + mm[8]) / 4000;
-  p.opening.circular = mm[4] == 0;
+  p.opening =
+      classify_ldt_opening(mm[3] / 1000, mm[4] / 1000, (mm[5] + mm[6] + mm[7] + mm[8]) / 4000);
   for (int line : {22, 23, 25}) {
     const auto v = number(line, line == 22 ? "DFF" : line == 23 ? "LORL" : "tilt");
     if (!v.ok()) return v.status();
@@ -77,8 +77,8 @@ absl::StatusOr<Photometry> parse_ldt(std::string_view text) {
   const auto flux = number(29, "total luminous flux of lamps (set 1)");
   if (!flux.ok()) return flux.status();
   if (!(*flux > 0))
-    return line_error(29, absl::StrCat("total luminous flux of lamps (set 1): ", *flux,
-                                       " must be > 0"));
+    return line_error(
+        29, absl::StrCat("total luminous flux of lamps (set 1): ", *flux, " must be > 0"));
   const size_t rest = static_cast<size_t>(26 + 6 * *sets);
   if (rest > lines.size())
     return line_error(static_cast<int>(lines.size()), "the file ends inside the lamp sets");
@@ -116,9 +116,9 @@ absl::StatusOr<Photometry> parse_ldt(std::string_view text) {
   }
   const double expect_last = *isym == 2 ? 180 : *isym == 3 ? 270 : *isym == 4 ? 90 : -1;
   if (expect_last >= 0 && t.azimuths.back() != expect_last) {
-    return line_error(c_line, absl::StrCat("C angles: Isym ", *isym, " keeps planes up to C",
-                                           expect_last, ", but plane ", first + count, " is C",
-                                           t.azimuths.back()));
+    return line_error(c_line,
+                      absl::StrCat("C angles: Isym ", *isym, " keeps planes up to C", expect_last,
+                                   ", but plane ", first + count, " is C", t.azimuths.back()));
   }
   if (*isym == 0 && t.azimuths.front() != 0)
     return line_error(c_line, "C angles: the first C-plane must be C0");

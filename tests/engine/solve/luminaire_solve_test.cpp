@@ -158,7 +158,38 @@ TEST(LuminaireSolveValidation, BadPlacementsAreRefusedWithTheirField) {
   s = closed_room(0);
   s.luminaires[0].model = LuminaireModel::kArea;
   EXPECT_EQ(solve(s, Targets{}).status().message(),
-            "luminaires[0].model: AREA is not implemented yet (use POINT)");
+            "luminaires[0].model: AREA needs a luminous opening of non-zero area (length 0 m, "
+            "width 0 m)");
+  // An opening touching a wall in front of it: E has no finite bound near the contact.
+  s.luminaires[0].opening = {0.6, 0.3, false};
+  s.luminaires[0].position = {0.3, 2.1, 2.6};
+  s.luminaires[0].c0 = {1, 0, 0};
+  EXPECT_EQ(solve(s, Targets{}).status().message(),
+            "luminaires[0].position: the AREA opening comes within 1e-06 m of surfaces[2]."
+            "polygons[0] in front of it; move the luminaire off that surface");
+}
+
+// AREA: the batwing's opening (a 0.6 m x 0.3 m rectangle, then a 0.4 m disk) emits what
+// the point did, all of it downwards; every lumen still lands on the walls.
+TEST_P(LuminaireSolve, AbsorbingRoomReceivesTheAreaLuminairesFlux) {
+  for (const LuminousArea opening : {LuminousArea{0.6, 0.3, false}, LuminousArea{0.4, 0.4, true}}) {
+    Targets t;
+    t.scheme = GetParam();
+    budget(t);
+    Scene s = closed_room(0);
+    s.luminaires[0].model = LuminaireModel::kArea;
+    s.luminaires[0].opening = opening;
+    const auto r = solve(s, t);
+    ASSERT_TRUE(r.ok()) << r.status();
+    const Range total = total_flux(*r);
+    const double phi = flux_of_room();
+    EXPECT_LE(total.lower, phi * (1 + 1e-4)) << opening.disk;
+    EXPECT_GE(total.upper, phi * (1 - 1e-4)) << opening.disk;
+    std::printf("AREA %s: flux range %.1f-%.1f lm, width %.2f%% of %.1f lm\n",
+                opening.disk ? "disk" : "rectangle", total.lower, total.upper,
+                100 * total.width() / phi, phi);
+    EXPECT_LT(total.width(), (GetParam() == Scheme::kConstant ? 0.08 : 0.2) * phi);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Schemes, LuminaireSolve,

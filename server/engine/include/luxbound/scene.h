@@ -44,7 +44,15 @@ struct CalculationGrid {
 
 enum class LuminaireModel {
   kPoint,  // a point source at the photometric centre
-  kArea,   // the luminous opening as a flat emitter (not implemented: refused)
+  kArea,   // the luminous opening as a flat emitter of luminance I(w) / (A cos theta_w)
+};
+
+// AREA's luminous opening: flat, centred at the photometric centre, perpendicular to aim,
+// emitting on aim's side only. `length` runs along c0 (C0-C180), `width` across it
+// (C90-C270); a disk has diameter length = width.
+struct LuminousArea {
+  double length = 0, width = 0;  // m
+  bool disk = false;
 };
 
 // A photometric luminaire: its intensity distribution (absolute candela, the bilinear model
@@ -58,6 +66,7 @@ struct Luminaire {
   Vec3 c0{1, 0, 0};       // the direction of the C0 plane (type B: of H = 90), not along aim
   double multiplier = 1;  // > 0: scales the distribution (the file's TILT factor included)
   LuminaireModel model = LuminaireModel::kPoint;
+  LuminousArea opening;  // used by kArea only
 };
 
 struct Scene {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "src/math/polygon_distance.h"
 #include "src/luminaire/segment_visibility.h"
+#include "src/math/polygon_distance.h"
 #include "src/visibility/shaft.h"
 
 namespace luxbound {
@@ -64,7 +64,8 @@ DirectLight::DirectLight(const Scene& scene, std::vector<std::pair<int, ConvexPo
       bvh_(items_) {
   for (const Luminaire& l : scene.luminaires) {
     if (!l.distribution) continue;
-    luminaires_.push_back({&l, polar_frame(l), l.multiplier * scene.maintenance_factor});
+    luminaires_.push_back(
+        {&l, polar_frame(l), l.multiplier * scene.maintenance_factor, opening_frame(l)});
   }
 }
 
@@ -72,8 +73,8 @@ DirectLight::Visibility DirectLight::point_visibility(const Vec3& x, const Vec3&
                                                       int own) const {
   std::vector<int> candidates;
   int64_t box_tests = 0;
-  bvh_.gather(ShaftAxes(std::span<const Vec3>(&x, 1), std::span<const Vec3>(&light, 1)),
-              candidates, box_tests);
+  bvh_.gather(ShaftAxes(std::span<const Vec3>(&x, 1), std::span<const Vec3>(&light, 1)), candidates,
+              box_tests);
   Visibility v = Visibility::kVisible;
   for (int c : candidates) {
     if (root_of_[c] == own) continue;
@@ -156,10 +157,10 @@ DirectLight::ElementRanges DirectLight::element_from(const Placed& p, const Conv
   out.at_points = {i.min * g_min, i.max * g_max, 0};
   // The mean: I's extremes times the solid angle, over the area; never wider than the above.
   const auto [omega_lo, omega_hi] = solid_angle(light, poly.vertices);
-  out.mean = {std::max(out.at_points.lower, i.min * omega_lo / poly.area * p.scale *
-                                                (1 - kRelativeRounding)),
-              std::min(out.at_points.upper, i.max * omega_hi / poly.area * p.scale *
-                                                (1 + kRelativeRounding)),
+  out.mean = {std::max(out.at_points.lower,
+                       i.min * omega_lo / poly.area * p.scale * (1 - kRelativeRounding)),
+              std::min(out.at_points.upper,
+                       i.max * omega_hi / poly.area * p.scale * (1 + kRelativeRounding)),
               0};
   out.mean.upper = std::max(out.mean.upper, out.mean.lower);
   const Visibility v = element_visibility(poly, light, own);
@@ -176,19 +177,36 @@ DirectLight::ElementRanges DirectLight::element_from(const Placed& p, const Conv
 
 Range DirectLight::at_point(const Vec3& x, const Vec3& n, int own) const {
   Range total;
-  for (const Placed& p : luminaires_) add(total, point_from(p, x, n, own));
+  for (const Placed& p : luminaires_) {
+    add(total, p.luminaire->model == LuminaireModel::kArea
+                   ? area_at_point(p, x, n, own, point_subdivision())
+                   : point_from(p, x, n, own));
+  }
   total.estimate = std::clamp(total.estimate, total.lower, total.upper);
+  return total;
+}
+
+double DirectLight::estimate_at_point(const Vec3& x, const Vec3& n, int own) const {
+  double total = 0;
+  for (const Placed& p : luminaires_) {
+    total += p.luminaire->model == LuminaireModel::kArea
+                 ? area_at_point(p, x, n, own, estimate_subdivision()).estimate
+                 : point_from(p, x, n, own).estimate;
+  }
   return total;
 }
 
 DirectLight::ElementRanges DirectLight::over_element(const ConvexPolygon& poly, int own) const {
   ElementRanges total;
   for (const Placed& p : luminaires_) {
-    const ElementRanges r = element_from(p, poly, own);
+    const ElementRanges r = p.luminaire->model == LuminaireModel::kArea
+                                ? area_over_element(p, poly, own)
+                                : element_from(p, poly, own);
     add(total.at_points, r.at_points);
     add(total.mean, r.mean);
   }
-  for (Range* r : {&total.at_points, &total.mean}) r->estimate = std::clamp(r->estimate, r->lower, r->upper);
+  for (Range* r : {&total.at_points, &total.mean})
+    r->estimate = std::clamp(r->estimate, r->lower, r->upper);
   return total;
 }
 

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 namespace luxbound {
 namespace {
@@ -58,6 +61,44 @@ bool ray_may_hit(const Vec3& from, const Vec3& d, std::span<const Vec3> v, const
   return true;
 }
 
+// Whether the projections of `a` and `b` along `axis_normal` onto its plane (coordinates
+// along u and v) may overlap: no separating direction among their edges' directions and
+// normals clears them by more than `margin`.
+bool projections_may_overlap(std::span<const Vec3> a, std::span<const Vec3> b, const Vec3& u,
+                             const Vec3& v, double margin) {
+  auto flat = [&](std::span<const Vec3> p) {
+    std::vector<Vec2> out;
+    for (const Vec3& x : p) out.push_back({dot(x, u), dot(x, v)});
+    return out;
+  };
+  const std::vector<Vec2> pa = flat(a), pb = flat(b);
+  std::vector<Vec2> axes;
+  for (const std::vector<Vec2>* p : {&pa, &pb}) {
+    for (size_t i = 0; i + 1 < p->size() || (p->size() > 2 && i < p->size()); ++i) {
+      const Vec2 e = (*p)[(i + 1) % p->size()] - (*p)[i];
+      if (e.x == 0 && e.y == 0) continue;
+      axes.push_back(e);
+      axes.push_back({-e.y, e.x});
+    }
+  }
+  for (const Vec2& axis : axes) {
+    const double len = std::hypot(axis.x, axis.y);
+    auto extent = [&](const std::vector<Vec2>& p) {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (const Vec2& x : p) {
+        const double s = (x.x * axis.x + x.y * axis.y) / len;
+        lo = std::min(lo, s);
+        hi = std::max(hi, s);
+      }
+      return std::pair{lo, hi};
+    };
+    const auto [alo, ahi] = extent(pa);
+    const auto [blo, bhi] = extent(pb);
+    if (ahi < blo - margin || bhi < alo - margin) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 PolarFrame polar_frame(const Luminaire& l) {
@@ -83,8 +124,7 @@ AngleBox direction_box(const PolarFrame& f, const Vec3& w) {
   const double az = std::atan2(dot(w, f.u90), dot(w, f.u0)) * kDeg;
   const double m = azimuth_margin(polar, polar);
   AngleBox b{az - m, az + m, std::max(0.0, polar - kAngleMargin),
-             std::min(180.0, polar + kAngleMargin),
-             polar < kPoleAngle || polar > 180 - kPoleAngle};
+             std::min(180.0, polar + kAngleMargin), polar < kPoleAngle || polar > 180 - kPoleAngle};
   return b;
 }
 
@@ -127,6 +167,66 @@ AngleBox polygon_box(const PolarFrame& f, const Vec3& from, std::span<const Vec3
   return b;
 }
 
+AngleBox difference_box(const PolarFrame& f, std::span<const Vec3> to, std::span<const Vec3> from) {
+  const AngleBox every{0, 0, 0, 180, true};
+  // The set of differences is the convex hull of these; its edges are among the segments
+  // between the differences of one end and the two ends of an edge of the other.
+  const size_t nt = to.size(), nf = from.size();
+  std::vector<Vec3> g(nt * nf);
+  double scale = 0, least = std::numeric_limits<double>::infinity();
+  double along_lo = least, along_hi = -least;
+  for (size_t i = 0; i < nt; ++i) {
+    for (size_t j = 0; j < nf; ++j) {
+      g[i * nf + j] = to[i] - from[j];
+      scale = std::max(scale, norm(g[i * nf + j]));
+      least = std::min(least, norm(g[i * nf + j]));
+      along_lo = std::min(along_lo, dot(g[i * nf + j], f.pole));
+      along_hi = std::max(along_hi, dot(g[i * nf + j], f.pole));
+    }
+  }
+  if (!(least > 1e-9 * scale)) return every;
+  std::vector<std::pair<Vec3, Vec3>> edges;
+  for (size_t i = 0; i < nt; ++i) {
+    for (size_t j = 0; j < nf; ++j) {
+      const Vec3 a = unit(g[i * nf + j]);
+      edges.push_back({a, unit(g[i * nf + (j + 1) % nf])});
+      if (nt > 1) edges.push_back({a, unit(g[((i + 1) % nt) * nf + j])});
+    }
+  }
+  double near = 180, far = 180;
+  for (const auto& [a, b] : edges) {
+    if (dot(a, b) < -0.5) return every;  // nearly opposite directions: do not trust an arc
+    near = std::min(near, angle_to_arc(f.pole, a, b));
+    far = std::min(far, angle_to_arc(-f.pole, a, b));
+  }
+  // The pole's line meets the differences only where the projections along it overlap.
+  const bool line_in = projections_may_overlap(to, from, f.u0, f.u90, 1e-9 * scale);
+  const bool pole_in = line_in && along_hi > -1e-9 * scale;
+  const bool anti_in = line_in && along_lo < 1e-9 * scale;
+  AngleBox b;
+  b.pol_lo = pole_in ? 0 : std::max(0.0, near - kAngleMargin);
+  b.pol_hi = anti_in ? 180 : std::min(180.0, 180 - far + kAngleMargin);
+  b.full_azimuth = pole_in || anti_in || b.pol_lo < kPoleAngle || b.pol_hi > 180 - kPoleAngle;
+  if (b.full_azimuth) return b;
+  const double ref = std::atan2(dot(g[0], f.u90), dot(g[0], f.u0)) * kDeg;
+  double lo = 0, hi = 0;
+  for (const Vec3& d : g) {
+    double delta = std::atan2(dot(d, f.u90), dot(d, f.u0)) * kDeg - ref;
+    if (delta > 180) delta -= 360;
+    if (delta <= -180) delta += 360;
+    lo = std::min(lo, delta);
+    hi = std::max(hi, delta);
+  }
+  if (hi - lo >= 179) {
+    b.full_azimuth = true;
+  } else {
+    const double m = azimuth_margin(b.pol_lo, b.pol_hi);
+    b.az_lo = ref + lo - m;
+    b.az_hi = ref + hi + m;
+  }
+  return b;
+}
+
 photometry::IntensityRange intensity_over(const photometry::IntensityDistribution& d,
                                           const AngleBox& box) {
   const bool c = d.type() == photometry::PhotometricType::kC;
@@ -138,8 +238,8 @@ photometry::IntensityRange intensity_over(const photometry::IntensityDistributio
   if (az_hi > 180 || az_lo < -180) {
     const double shift = az_hi > 180 ? -360 : 360;
     const auto a = d.range(std::max(az_lo, -180.0), std::min(az_hi, 180.0), v_lo, v_hi);
-    const auto b = d.range(std::max(az_lo + shift, -180.0), std::min(az_hi + shift, 180.0), v_lo,
-                           v_hi);
+    const auto b =
+        d.range(std::max(az_lo + shift, -180.0), std::min(az_hi + shift, 180.0), v_lo, v_hi);
     return {std::min(a.min, b.min), std::max(a.max, b.max)};
   }
   return d.range(az_lo, az_hi, v_lo, v_hi);

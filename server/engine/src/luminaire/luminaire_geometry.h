@@ -40,6 +40,10 @@ AngleBox direction_box(const PolarFrame& f, const Vec3& w);
 AngleBox polygon_box(const PolarFrame& f, const Vec3& from, std::span<const Vec3> vertices,
                      const Vec3& n);
 
+// Covers every direction x - y from a point y of the convex polygon `from` to a point x of
+// `to` (a convex polygon or a single point). Every box if the two may meet.
+AngleBox difference_box(const PolarFrame& f, std::span<const Vec3> to, std::span<const Vec3> from);
+
 // The distribution's extremes over a box (type B's polar range is mapped to V).
 photometry::IntensityRange intensity_over(const photometry::IntensityDistribution& d,
                                           const AngleBox& box);

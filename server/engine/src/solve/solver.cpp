@@ -23,6 +23,7 @@
 #include "oneapi/tbb/task_arena.h"
 #include "src/bounds/kernel_derivatives.h"
 #include "src/hierarchy/element_tree.h"
+#include "src/luminaire/area_opening_check.h"
 #include "src/luminaire/direct_light.h"
 #include "src/solve/knapsack.h"
 #include "src/solve/leaf_gathering.h"
@@ -785,7 +786,7 @@ void Solver::update_direct() {
     d.range = r.at_points;
     element_direct_mean_[first + k] = r.mean;
     for (size_t v = 0; v < e.poly.vertices.size() && v < 4; ++v)
-      d.at_vertex[v] = direct_->at_point(e.poly.vertices[v], e.poly.normal, e.root_polygon).estimate;
+      d.at_vertex[v] = direct_->estimate_at_point(e.poly.vertices[v], e.poly.normal, e.root_polygon);
   });
 }
 
@@ -1317,8 +1318,9 @@ absl::Status validate(const Scene& scene, const Targets& targets) {
     const std::string f = absl::StrCat("luminaires[", i, "]");
     if (!luminaire_ids.insert(l.id).second) return bad(f + ".id", "duplicate id \"" + l.id + "\"");
     if (!l.distribution) return bad(f, "no photometry");
-    if (l.model != LuminaireModel::kPoint)
-      return bad(f + ".model", "AREA is not implemented yet (use POINT)");
+    if (l.model == LuminaireModel::kArea) {
+      if (auto s = check_area_opening(scene, i); !s.ok()) return s;
+    }
     auto finite = [](const Vec3& v) {
       return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
     };

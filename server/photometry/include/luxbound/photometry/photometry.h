@@ -18,12 +18,27 @@ inline constexpr size_t kMaxFileBytes = 4 << 20;
 inline constexpr int kMaxAngles = 3601;
 inline constexpr int kMaxValues = 1 << 20;
 
-// The luminous opening, metres. IES: width (C90 direction), length (C0 direction), height;
-// LM-63's negative values for round shapes are kept as given (times the unit). EULUMDAT:
-// length/diameter and width of the luminous area (width 0 for a circle), mean height.
+// The luminous opening's shape as far as the AREA model is concerned: flat rectangles and
+// disks are emitters; a point (no opening) and everything else are not.
+enum class OpeningShape {
+  kNone,         // no opening (all dimensions 0) or one of zero area (a line)
+  kRectangle,    // length x width
+  kDisk,         // diameter length_m (= width_m)
+  kUnsupported,  // LM-63's spheres, cylinders, ellipses, luminous sides (height != 0)
+};
+
+// The luminous opening, metres, centred at the photometric centre. Length runs along the
+// C0-C180 direction, width along C90-C270 (LM-63: "width: along the 90-270 degree plane,
+// length: along the 0-180 degree plane"; EULUMDAT: length/diameter and width b1 of the
+// luminous area, b1 = 0 for a circle). IES dimensions are kept as magnitudes and classified
+// by their signs into `shape` (LM-63-2002/2019: -d 0 0 or -d -d 0 is a disk of diameter d).
+// EULUMDAT's luminous-area heights (the sides) are averaged into height_m and do not change
+// the shape: its opening is the flat bottom face.
 struct LuminousOpening {
   double width_m = 0, length_m = 0, height_m = 0;
   bool circular = false;
+  OpeningShape shape = OpeningShape::kNone;
+  std::string shape_detail;  // what the file's dimensions describe, for error messages
 };
 
 struct Photometry {
