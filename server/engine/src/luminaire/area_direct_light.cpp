@@ -24,9 +24,8 @@ constexpr double kRounding = 1e-12;  // relative, on products and sums, with roo
 // At a point: at most 256 pieces, or a range within 0.1% of its upper bound.
 constexpr int kPointPieces = 256;
 constexpr double kPointRelative = 1e-3;
-// Estimates at element vertices (the residual scheme's linear fits): 16 pieces.
-constexpr int kEstimatePieces = 16;
-// Over an element: at most 32 pieces, none smaller than half the element.
+// Over an element: at most 32 pieces, none smaller than half the element, none split where
+// that did not pay.
 constexpr int kElementPieces = 32;
 constexpr double kElementRelative = 1e-2;
 
@@ -39,13 +38,18 @@ void add(Range& total, const Range& r) {
 struct Bounded {
   OpeningPiece piece;
   DirectLight::ElementRanges r;
+  bool final = false;  // splitting it did not pay
 };
+
+// Over elements, a split that leaves this much of its piece's width is undone: the element's
+// own extent, not the piece's, is what keeps the range wide (far away).
+constexpr double kUselessSplit = 0.95;
 
 // Splits the piece whose range is widest until the sum is narrow enough, the budget is spent
 // or no piece may be split further; returns the sum over the pieces.
 template <class BoundFn>
 DirectLight::ElementRanges refine(const OpeningFrame& f, int budget, double relative,
-                                  double smallest, BoundFn bound) {
+                                  double smallest, bool undo_useless, BoundFn bound) {
   std::vector<Bounded> leaves;
   OpeningPiece whole = whole_opening(f);
   leaves.push_back({whole, bound(whole)});
@@ -59,18 +63,28 @@ DirectLight::ElementRanges refine(const OpeningFrame& f, int budget, double rela
     if (total.at_points.width() <= relative * total.at_points.upper) break;
     int widest = -1;
     for (size_t k = 0; k < leaves.size(); ++k) {
-      if (leaves[k].piece.diameter <= smallest || !(leaves[k].r.at_points.width() > 0)) continue;
+      if (leaves[k].final || leaves[k].piece.diameter <= smallest ||
+          !(leaves[k].r.at_points.width() > 0))
+        continue;
       if (widest < 0 || leaves[k].r.at_points.width() > leaves[widest].r.at_points.width())
         widest = static_cast<int>(k);
     }
     if (widest < 0) break;
     std::vector<OpeningPiece> children = split_piece(f, leaves[widest].piece);
     if (leaves.size() - 1 + children.size() > static_cast<size_t>(budget)) break;
-    leaves.erase(leaves.begin() + widest);
+    std::vector<Bounded> bounded;
+    double width = 0;
     for (OpeningPiece& c : children) {
       const DirectLight::ElementRanges r = bound(c);
-      leaves.push_back({std::move(c), r});
+      width += r.at_points.width();
+      bounded.push_back({std::move(c), r});
     }
+    if (undo_useless && width > kUselessSplit * leaves[widest].r.at_points.width()) {
+      leaves[widest].final = true;
+      continue;
+    }
+    leaves.erase(leaves.begin() + widest);
+    for (Bounded& b : bounded) leaves.push_back(std::move(b));
   }
   for (Range* r : {&total.at_points, &total.mean}) {
     r->lower = std::max(0.0, r->lower * (1 - kRounding));
@@ -212,9 +226,34 @@ DirectLight::ElementRanges DirectLight::area_piece_over_element(const Placed& p,
   return out;
 }
 
+double DirectLight::area_estimate(const Placed& p, const Vec3& x, const Vec3& n, int own) const {
+  // The midpoint rule over one split of the opening (a disk's sixteen sectors, a rectangle's
+  // 4 x 4 cells), visibility from the opening's centre.
+  const OpeningFrame& f = p.opening;
+  if (!(dot(f.normal, x - f.centre) > 0)) return 0;
+  std::vector<OpeningPiece> pieces{whole_opening(f)};
+  for (int round = 0; round < (f.disk ? 1 : 4); ++round) {
+    std::vector<OpeningPiece> next;
+    for (const OpeningPiece& q : pieces)
+      for (OpeningPiece& c : split_piece(f, q)) next.push_back(std::move(c));
+    pieces = std::move(next);
+  }
+  const auto& d = *p.luminaire->distribution;
+  double sum = 0;
+  for (const OpeningPiece& q : pieces) {
+    const Vec3 to_x = x - q.centre;
+    const double r = norm(to_x), h = -dot(n, to_x);
+    if (!(r > 0) || !(h > 0)) continue;
+    const TableAngles a = table_angles(p.frame, to_x / r);
+    sum += q.weight * d.at(a.azimuth, a.polar) * h / (r * r * r);
+  }
+  if (sum == 0 || point_visibility(x, f.centre, own) != Visibility::kVisible) return 0;
+  return sum * p.scale;
+}
+
 Range DirectLight::area_at_point(const Placed& p, const Vec3& x, const Vec3& n, int own,
                                  const Subdivision& s) const {
-  return refine(p.opening, s.pieces, s.relative, s.smallest,
+  return refine(p.opening, s.pieces, s.relative, s.smallest, false,
                 [&](const OpeningPiece& piece) {
                   const Range r = area_piece_at_point(p, piece, x, n, own);
                   return ElementRanges{r, r};
@@ -226,13 +265,12 @@ DirectLight::ElementRanges DirectLight::area_over_element(const Placed& p,
                                                           const ConvexPolygon& poly,
                                                           int own) const {
   ElementRanges out = refine(
-      p.opening, kElementPieces, kElementRelative, poly.diameter / 2,
+      p.opening, kElementPieces, kElementRelative, poly.diameter / 2, true,
       [&](const OpeningPiece& piece) { return area_piece_over_element(p, piece, poly, own); });
   Vec3 centre{};
   for (const Vec3& x : poly.vertices) centre += x;
   centre = centre / static_cast<double>(poly.vertices.size());
-  const double estimate =
-      area_at_point(p, centre, poly.normal, own, {kEstimatePieces, kPointRelative, 0}).estimate;
+  const double estimate = area_estimate(p, centre, poly.normal, own);
   out.at_points.estimate = std::clamp(estimate, out.at_points.lower, out.at_points.upper);
   out.mean.estimate = std::clamp(estimate, out.mean.lower, out.mean.upper);
   return out;
@@ -240,9 +278,6 @@ DirectLight::ElementRanges DirectLight::area_over_element(const Placed& p,
 
 DirectLight::Subdivision DirectLight::point_subdivision() {
   return {kPointPieces, kPointRelative, 0};
-}
-DirectLight::Subdivision DirectLight::estimate_subdivision() {
-  return {kEstimatePieces, kPointRelative, 0};
 }
 
 }  // namespace luxbound

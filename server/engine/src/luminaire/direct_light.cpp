@@ -189,9 +189,8 @@ Range DirectLight::at_point(const Vec3& x, const Vec3& n, int own) const {
 double DirectLight::estimate_at_point(const Vec3& x, const Vec3& n, int own) const {
   double total = 0;
   for (const Placed& p : luminaires_) {
-    total += p.luminaire->model == LuminaireModel::kArea
-                 ? area_at_point(p, x, n, own, estimate_subdivision()).estimate
-                 : point_from(p, x, n, own).estimate;
+    total += p.luminaire->model == LuminaireModel::kArea ? area_estimate(p, x, n, own)
+                                                         : point_from(p, x, n, own).estimate;
   }
   return total;
 }

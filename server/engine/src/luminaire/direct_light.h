@@ -34,7 +34,8 @@ class DirectLight {
   // At point x facing unit n, lux; occluders of root polygon `own` (a receiving element's
   // own polygon) are left out.
   Range at_point(const Vec3& x, const Vec3& n, int own = -1) const;
-  // An estimate of at_point(x, n, own).estimate for less work (AREA: a coarse subdivision).
+  // An estimate of at_point(x, n, own).estimate for less work (AREA: the midpoint rule over
+  // 16 pieces, visibility from the opening's centre).
   double estimate_at_point(const Vec3& x, const Vec3& n, int own = -1) const;
   // Over an element (its polygon and root polygon id), lux: a range valid at every point,
   // and a range of the mean over the element, from the solid angle it subtends (the
@@ -58,8 +59,7 @@ class DirectLight {
     int pieces;
     double relative, smallest;
   };
-  static Subdivision point_subdivision();     // for at_point
-  static Subdivision estimate_subdivision();  // for estimate_at_point
+  static Subdivision point_subdivision();  // for at_point
   enum class Visibility { kVisible, kHidden, kUnknown };
   Visibility point_visibility(const Vec3& x, const Vec3& light, int own) const;
   Visibility element_visibility(const ConvexPolygon& poly, const Vec3& light, int own) const;
@@ -74,6 +74,7 @@ class DirectLight {
                                         const ConvexPolygon& poly, int own) const;
   Range area_at_point(const Placed& p, const Vec3& x, const Vec3& n, int own,
                       const Subdivision& s) const;
+  double area_estimate(const Placed& p, const Vec3& x, const Vec3& n, int own) const;
   ElementRanges area_over_element(const Placed& p, const ConvexPolygon& poly, int own) const;
 
   std::vector<Placed> luminaires_;
