@@ -41,6 +41,19 @@ double angle_to_arc(const Vec3& p, const Vec3& a, const Vec3& b) {
   return ends;
 }
 
+// The cosine of the least angle from unit `p` to the short great-circle arc from unit a to b
+// (as angle_to_arc, without its trigonometry: for ranking arcs).
+double arc_cosine(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const double ends = std::max(dot(p, a), dot(p, b));
+  const Vec3 n = cross(a, b);
+  const double len = norm(n);
+  if (!(len > 1e-12)) return ends;
+  const Vec3 m = n / len;
+  const Vec3 q = p - m * dot(p, m);
+  if (dot(cross(a, q), m) >= 0 && dot(cross(q, b), m) >= 0) return std::max(ends, norm(q));
+  return ends;
+}
+
 // Whether the ray from `from` along `d` meets the polygon, or comes within rounding of it
 // (true is the safe answer).
 bool ray_may_hit(const Vec3& from, const Vec3& d, std::span<const Vec3> v, const Vec3& n) {
@@ -193,12 +206,25 @@ AngleBox difference_box(const PolarFrame& f, std::span<const Vec3> to, std::span
       if (nt > 1) edges.push_back({a, unit(g[((i + 1) % nt) * nf + j])});
     }
   }
-  double near = 180, far = 180;
-  for (const auto& [a, b] : edges) {
+  // The arcs nearest the pole and its antipode, chosen by the cosine of their least angle
+  // (no trigonometry), then measured exactly; a choice that rounding may have swapped costs
+  // at most the slack below.
+  size_t nearest = 0, farthest = 0;
+  double near_cos = -2, far_cos = -2;
+  for (size_t k = 0; k < edges.size(); ++k) {
+    const auto& [a, b] = edges[k];
     if (dot(a, b) < -0.5) return every;  // nearly opposite directions: do not trust an arc
-    near = std::min(near, angle_to_arc(f.pole, a, b));
-    far = std::min(far, angle_to_arc(-f.pole, a, b));
+    const double c = arc_cosine(f.pole, a, b), d = arc_cosine(-f.pole, a, b);
+    if (c > near_cos) near_cos = c, nearest = k;
+    if (d > far_cos) far_cos = d, farthest = k;
   }
+  auto slack = [](double angle) {  // degrees: cosines within 1e-15 of each other
+    return 2e-15 / std::max(std::sin(angle / kDeg), 1e-300) * kDeg;
+  };
+  double near = angle_to_arc(f.pole, edges[nearest].first, edges[nearest].second);
+  double far = angle_to_arc(-f.pole, edges[farthest].first, edges[farthest].second);
+  near = near < 1e-4 ? 0 : near - slack(near);
+  far = far < 1e-4 ? 0 : far - slack(far);
   // The pole's line meets the differences only where the projections along it overlap.
   const bool line_in = projections_may_overlap(to, from, f.u0, f.u90, 1e-9 * scale);
   const bool pole_in = line_in && along_hi > -1e-9 * scale;
