@@ -90,8 +90,12 @@ absl::StatusOr<Luminaire> to_engine_luminaire(const v1::Luminaire& in, const std
   // Validation made sure the file emits when a flux is asked for.
   if (in.flux_lm() > 0)
     out.multiplier *= in.flux_lm() / photometry::summarize(*file->distribution).flux_lm;
-  out.model =
-      in.model() == v1::Luminaire::MODEL_AREA ? LuminaireModel::kArea : LuminaireModel::kPoint;
+  out.model = in.model() == v1::Luminaire::MODEL_AREA ? LuminaireModel::kArea
+                                                      : LuminaireModel::kPoint;
+  // AREA's opening (validation refused the shapes it cannot use).
+  const photometry::LuminousOpening& o = file->opening;
+  if (o.shape == photometry::OpeningShape::kRectangle) out.opening = {o.length_m, o.width_m, false};
+  if (o.shape == photometry::OpeningShape::kDisk) out.opening = {o.length_m, o.length_m, true};
   return out;
 }
 

@@ -19,6 +19,7 @@
 #include "luxbound/polygon.h"
 #include "luxbound/vec3.h"
 #include "server/api/lighting_requirements.h"
+#include "server/api/area_model_check.h"
 #include "server/api/scene_limits.h"
 
 namespace luxbound::api {
@@ -378,7 +379,7 @@ void check_luminaires(Violations& out, const v1::Scene& scene) {
     if (!v1::Luminaire::Model_IsValid(l.model())) {
       out.add(path + ".model", absl::StrCat(l.model(), " is not a valid model"));
     } else if (l.model() == v1::Luminaire::MODEL_AREA) {
-      out.add(path + ".model", "MODEL_AREA is not implemented yet: use MODEL_POINT");
+      if (auto problem = area_model_problem(l)) out.add(path + ".model", *problem);
     }
   }
   const double m = scene.maintenance_factor();
