@@ -21,6 +21,7 @@ add_library(luxbound_render
   src/plan_view.cpp
   src/primary_rays.cpp
   src/camera_view.cpp
+  src/luminaire_outline.cpp
   src/isolux.cpp
   src/canvas.cpp
   src/text.cpp

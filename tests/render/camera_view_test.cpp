@@ -90,5 +90,53 @@ TEST(SampleCamera, EmittersAndSurfacesWithoutResults) {
   EXPECT_TRUE(view->scale_sources.empty());
 }
 
+// A photometric luminaire is no surface, but a camera shows its opening (a 0.6 m x 0.3 m
+// rectangle, length along c0) as an emitter, seen from the side it faces only.
+TEST(SampleCamera, PhotometricLuminairesShowTheirOpeningFromTheFront) {
+  Scene scene = panel_over_floor();
+  Luminaire l;
+  l.id = "opening";
+  l.position = {-1.5, 1, 2.5};
+  l.aim = {0, 0, -1};
+  l.c0 = {1, 0.2, 0.3};  // only its part perpendicular to aim counts: +x nearly
+  l.opening = {0.6, 0.3, false};
+  scene.luminaires.push_back(l);
+  ViewSpec v = looking_down();
+  v.position = {-1.5, 1, 1};  // below it, looking up
+  v.look_at = {-1.5, 1, 2};
+  v.vertical_fov_deg = 90;  // 120 px span 3 m at the opening's height: 40 px per metre
+  auto view = sample_camera(scene, panel_solution(), v);
+  ASSERT_TRUE(view.ok()) << view.status();
+  const CameraRig rig = camera_rig(v);
+  int inside = 0;
+  for (int y = 0; y < v.height_px; ++y) {
+    for (int x = 0; x < v.width_px; ++x) {
+      const Vec3 d = rig.direction(x + 0.5, y + 0.5);
+      const Vec3 hit = v.position + d * (1.5 / d.z);  // on the opening's plane z = 2.5
+      // Near the luminaire only: the scene's own emitting panel is in view further out.
+      if (std::hypot(hit.x - l.position.x, hit.y - l.position.y) > 1) continue;
+      const Vec3 c0 = Vec3{1, 0.2, 0} / norm(Vec3{1, 0.2, 0});
+      const double along = dot(hit - l.position, c0);
+      const double across = dot(hit - l.position, cross(Vec3{0, 0, -1}, c0));
+      const bool in = std::fabs(along) < 0.3 && std::fabs(across) < 0.15;
+      const bool clear = std::fabs(along) > 0.31 || std::fabs(across) > 0.16;
+      const size_t p = view->pixel(x, y);
+      if (in) {
+        EXPECT_EQ(view->kind[p], PixelKind::kEmitter) << x << " " << y;
+        ++inside;
+      } else if (clear) {
+        EXPECT_NE(view->kind[p], PixelKind::kEmitter) << x << " " << y;
+      }
+    }
+  }
+  EXPECT_GT(inside, 200);  // 24 x 12 px
+  // From above the camera sees its back: nothing drawn there.
+  v.position = {-1.5, 1, 2.9};
+  v.look_at = {-1.5, 1, 0};
+  view = sample_camera(scene, panel_solution(), v);
+  ASSERT_TRUE(view.ok()) << view.status();
+  EXPECT_NE(view->kind[view->pixel(80, 60)], PixelKind::kEmitter);
+}
+
 }  // namespace
 }  // namespace luxbound::render

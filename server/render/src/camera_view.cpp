@@ -79,6 +79,11 @@ absl::StatusOr<SampledView> sample_camera(const Scene& scene, const SolveResult&
   std::vector<FacetElements> facets(rays->facet_count());
   for (int f = 0; f < rays->facet_count(); ++f) {
     const PrimaryRays::Facet& id = rays->facet(f);
+    if (id.luminaire >= 0) {
+      const Luminaire& l = scene.luminaires[id.luminaire];
+      facets[f].frame = frame_facing(l.position, l.aim / norm(l.aim));
+      continue;
+    }
     const ConvexPolygon& poly = scene.surfaces[id.surface].polygons[id.polygon];
     facets[f].frame = frame_facing(poly.vertices.front(), poly.normal);
     if (id.polygon == 0) first_facet[id.surface] = f;
@@ -116,10 +121,14 @@ absl::StatusOr<SampledView> sample_camera(const Scene& scene, const SolveResult&
       if (hit.facet < 0) continue;
       const size_t p = out.pixel(x, y);
       const FacetElements& fe = facets[hit.facet];
-      const Surface& surface = scene.surfaces[rays->facet(hit.facet).surface];
       out.facet[p] = hit.facet;
       const double cosine = std::fabs(dot(fe.frame.n, d));
       out.shade[p] = static_cast<uint8_t>(std::lround(255 * (0.3 + 0.6 * cosine)));
+      if (rays->facet(hit.facet).luminaire >= 0) {  // a photometric luminaire: no elements
+        out.kind[p] = PixelKind::kEmitter;
+        continue;
+      }
+      const Surface& surface = scene.surfaces[rays->facet(hit.facet).surface];
       int element = -1;
       if (fe.index) {
         // The hit comes from float geometry: look a little beyond the polygon's outline too.

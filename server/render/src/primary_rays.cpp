@@ -7,6 +7,7 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "render/src/luminaire_outline.h"
 
 namespace luxbound::render {
 namespace {
@@ -55,6 +56,20 @@ absl::StatusOr<PrimaryRays> PrimaryRays::build(const Scene& scene) {
       r.facet_normal_.push_back(poly.normal);
       shapes.emplace_back(poly.vertices);
     }
+  }
+  std::vector<std::vector<Vec3>> outlines;
+  outlines.reserve(scene.luminaires.size());
+  for (size_t l = 0; l < scene.luminaires.size(); ++l) {
+    outlines.push_back(luminaire_outline(scene.luminaires[l]));
+    for (const Vec3& v : outlines.back()) {
+      if (!fits_embree_float(v.x) || !fits_embree_float(v.y) || !fits_embree_float(v.z)) {
+        return absl::InvalidArgumentError(
+            absl::StrCat("luminaires[", l, "]: the opening is outside float range"));
+      }
+    }
+    r.facets_.push_back({-1, -1, static_cast<int>(l)});
+    r.facet_normal_.push_back(scene.luminaires[l].aim / norm(scene.luminaires[l].aim));
+    shapes.emplace_back(outlines.back());
   }
   absl::StatusOr<EmbreePolygonScene> embree = EmbreePolygonScene::build(shapes);
   if (!embree.ok()) return embree.status();

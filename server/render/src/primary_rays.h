@@ -15,9 +15,12 @@ namespace luxbound::render {
 class PrimaryRays {
  public:
   // A polygon of the scene: facet ids number them surface by surface, polygon by polygon.
+  // A polygon of a surface, or a photometric luminaire's outline (render/src/luminaire_outline.h;
+  // surface and polygon -1).
   struct Facet {
     int surface = -1;
     int polygon = -1;  // index within the surface
+    int luminaire = -1;
   };
   struct Hit {
     int facet = -1;  // -1: the ray hit nothing
