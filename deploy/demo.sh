@@ -1,7 +1,7 @@
 #!/bin/sh
 # The demo of `make demo`, through the service: starts luxbound-server on 127.0.0.1 (a free
 # port) with a temporary data directory, submits the built-in office and streams its
-# progress, prints the per-surface table and the EN 12464-1 work-plane verdict, writes the
+# progress, prints the per-surface table, the luminaires and the EN 12464-1 verdict, writes the
 # result JSON to OUT_DIR/demo-result.json, draws three maps into OUT_DIR
 # (demo-workplane-estimate.png, demo-workplane-width.png, demo-camera.png) and stops the server (SIGTERM, then waits for it),
 # also when a step fails or the script is interrupted.

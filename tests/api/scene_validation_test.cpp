@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -284,6 +285,36 @@ TEST(ValidateScene, AreaModelNeedsAFlatOpeningOfNonZeroArea) {
                   "luminaires[4].model: MODEL_AREA needs a luminous opening, but the file's "
                   "luminous opening (width, length, height) is width 0.5 m, length 0 m, height "
                   "0 m: zero area: use MODEL_POINT"));
+}
+
+}  // namespace
+}  // namespace luxbound::api
+
+namespace luxbound::api {
+namespace {
+
+TEST(ValidateScene, FluxOverrideProblemsHaveTheirFieldPaths) {
+  const char* const ies =
+      "IESNA:LM-63-2002\nTILT=NONE\n1 -1 1 3 1 1 2 0 0 0\n1 1 1\n0 45 90\n0\n100 80 0\n";
+  const char* const dark =
+      "IESNA:LM-63-2002\nTILT=NONE\n1 -1 1 3 1 1 2 0 0 0\n1 1 1\n0 45 90\n0\n0 0 0\n";
+  v1::Scene scene;
+  for (double flux : {-1.0, std::nan(""), 2e9, 5000.0}) {
+    v1::Luminaire* l = scene.add_luminaires();
+    l->set_id("l" + std::to_string(scene.luminaires_size()));
+    l->set_ies(ies);
+    l->set_flux_lm(flux);
+  }
+  v1::Luminaire* off = scene.add_luminaires();
+  off->set_id("dark");
+  off->set_ies(dark);
+  off->set_flux_lm(1000);
+  EXPECT_THAT(lines(validate_scene(scene)),
+              ElementsAre("luminaires[0].flux_lm: -1 is outside [0, 1e+09] (0 keeps the file's)",
+                          "luminaires[1].flux_lm: NaN is not a finite number",
+                          "luminaires[2].flux_lm: 2e+09 is outside [0, 1e+09] (0 keeps the file's)",
+                          "luminaires[4].flux_lm: the file emits no flux, so it cannot be scaled "
+                          "to a flux"));
 }
 
 }  // namespace
