@@ -5,6 +5,7 @@ add_library(luxbound_engine
   src/formfactor/tangent_frame.cpp
   src/math/convex2d.cpp
   src/math/polygon_distance.cpp
+  src/math/sah_split.cpp
   src/bounds/tangent_lp.cpp
   src/bounds/kernel_bound.cpp
   src/bounds/kernel_derivatives.cpp

@@ -5,14 +5,9 @@
 #include <numeric>
 #include <tuple>
 
+#include "src/math/sah_split.h"
+
 namespace luxbound {
-namespace {
-
-// Binned surface-area heuristic, as in the occluder hierarchy: a few bins suffice.
-constexpr int kBins = 16;
-
-}  // namespace
-
 ClusterTree::ClusterTree(std::span<const ConvexPolygon* const> polygons) {
   if (polygons.empty()) return;
   members_.resize(polygons.size());
@@ -64,50 +59,22 @@ void ClusterTree::build(int node, int begin, int end) {
   const int n = end - begin;
   if (n <= kMaxLeafMembers) return;
 
-  double best_cost = 1e300;
-  int best_axis = -1, best_bin = 0;
-  auto bin_of = [&](int i, int axis) {
-    const double lo = centre_box.lo[axis], extent = centre_box.hi[axis] - lo;
-    return std::min(kBins - 1, static_cast<int>(kBins * (items_[i].centre[axis] - lo) / extent));
-  };
-  for (int axis = 0; axis < 3; ++axis) {
-    if (!(centre_box.hi[axis] - centre_box.lo[axis] > 0)) continue;
-    std::array<Box, kBins> bin_box;
-    std::array<int, kBins> bin_count{};
-    for (int i = begin; i < end; ++i) {
-      const int k = bin_of(i, axis);
-      bin_box[k].add(items_[i].box);
-      ++bin_count[k];
-    }
-    std::array<double, kBins> right_area{};
-    std::array<int, kBins> right_count{};
-    Box acc;
-    int count = 0;
-    for (int k = kBins - 1; k > 0; --k) {
-      if (bin_count[k]) acc.add(bin_box[k]);
-      count += bin_count[k];
-      right_area[k] = count ? acc.half_area() : 0;
-      right_count[k] = count;
-    }
-    acc = Box{};
-    count = 0;
-    for (int k = 0; k + 1 < kBins; ++k) {
-      if (bin_count[k]) acc.add(bin_box[k]);
-      count += bin_count[k];
-      if (count == 0 || right_count[k + 1] == 0) continue;
-      const double cost = count * acc.half_area() + right_count[k + 1] * right_area[k + 1];
-      if (cost < best_cost) {  // strict: ties keep the first axis and bin, deterministically
-        best_cost = cost;
-        best_axis = axis;
-        best_bin = k;
-      }
-    }
+  std::vector<Box> boxes;
+  std::vector<Vec3> centres;
+  for (int i = begin; i < end; ++i) {
+    boxes.push_back(items_[i].box);
+    centres.push_back(items_[i].centre);
   }
+  const SahSplit split = best_sah_split(boxes, centres, centre_box);
   int mid = begin + n / 2;  // the median in input order when no plane separates the centres
-  if (best_axis >= 0) {
+  if (split.axis >= 0) {
+    const double lo = centre_box.lo[split.axis];
+    const double extent = centre_box.hi[split.axis] - lo;
     std::vector<int> order(n);
     std::iota(order.begin(), order.end(), begin);
-    auto left = [&](int i) { return bin_of(i, best_axis) <= best_bin; };
+    auto left = [&](int i) {
+      return sah_bin(items_[i].centre[split.axis], lo, extent) <= split.bin;
+    };
     std::stable_partition(order.begin(), order.end(), left);
     mid = begin + static_cast<int>(std::count_if(order.begin(), order.end(), left));
     std::vector<int> members(n);

@@ -4,12 +4,13 @@
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <span>
+
+#include "src/math/sah_split.h"
 
 namespace luxbound {
 namespace {
 
-// Binned surface-area heuristic: a few bins are as good as a full sweep for these sizes.
-constexpr int kBins = 16;
 constexpr int kMaxLeafItems = 4;
 // Cost of one box test against one polygon test, for the heuristic.
 constexpr double kTraversalCost = 0.3;
@@ -89,56 +90,16 @@ void OccluderBvh::build(int node, int begin, int end, std::vector<Vec3>& centres
   };
   if (n <= kMaxLeafItems) return make_leaf();
   // The split plane of least surface-area cost over the bins of every axis.
-  double best_cost = n;  // a leaf tests every polygon
-  int best_axis = -1, best_bin = 0;
-  for (int axis = 0; axis < 3; ++axis) {
-    const double lo = centre_box.lo[axis], extent = centre_box.hi[axis] - lo;
-    if (!(extent > 0)) continue;
-    std::array<Box, kBins> bin_box;
-    std::array<int, kBins> bin_count{};
-    auto bin_of = [&](int i) {
-      return std::min(kBins - 1, static_cast<int>(kBins * (centres[i][axis] - lo) / extent));
-    };
-    for (int i = begin; i < end; ++i) {
-      const int k = bin_of(i);
-      bin_box[k].add(boxes_[i]);
-      ++bin_count[k];
-    }
-    std::array<double, kBins> right_area{};
-    std::array<int, kBins> right_count{};
-    Box acc;
-    int count = 0;
-    for (int k = kBins - 1; k > 0; --k) {
-      if (bin_count[k]) acc.add(bin_box[k]);
-      count += bin_count[k];
-      right_area[k] = count ? acc.half_area() : 0;
-      right_count[k] = count;
-    }
-    acc = Box{};
-    count = 0;
-    for (int k = 0; k + 1 < kBins; ++k) {
-      if (bin_count[k]) acc.add(bin_box[k]);
-      count += bin_count[k];
-      if (count == 0 || right_count[k + 1] == 0) continue;
-      const double parent = std::max(box.half_area(), 1e-300);
-      const double cost =
-          kTraversalCost +
-          (count * acc.half_area() + right_count[k + 1] * right_area[k + 1]) / parent;
-      if (cost < best_cost) {
-        best_cost = cost;
-        best_axis = axis;
-        best_bin = k;
-      }
-    }
-  }
+  const SahSplit split = best_sah_split(std::span(boxes_).subspan(begin, n),
+                                        std::span(centres).subspan(begin, n), centre_box);
+  // Worth it when cheaper than a leaf, which tests every polygon.
+  const double parent = std::max(box.half_area(), 1e-300);
+  const bool worth = split.axis >= 0 && kTraversalCost + split.cost / parent < n;
   int mid = begin;
-  if (best_axis >= 0) {
-    const double lo = centre_box.lo[best_axis];
-    const double extent = centre_box.hi[best_axis] - lo;
-    auto left = [&](int i) {
-      return std::min(kBins - 1, static_cast<int>(kBins * (centres[i][best_axis] - lo) / extent)) <=
-             best_bin;
-    };
+  if (worth) {
+    const double lo = centre_box.lo[split.axis];
+    const double extent = centre_box.hi[split.axis] - lo;
+    auto left = [&](int i) { return sah_bin(centres[i][split.axis], lo, extent) <= split.bin; };
     // A stable partition of the three parallel arrays keeps the build deterministic.
     std::vector<int> order(n);
     std::iota(order.begin(), order.end(), begin);
