@@ -9,13 +9,14 @@
 #include <vector>
 
 #include "luxbound/scene.h"
+#include "support/random_geometry.h"
 
 namespace luxbound::testing {
 
 struct ReferenceTable {
   photometry::PhotometricType type = photometry::PhotometricType::kC;
-  std::vector<double> az, pol;           // as IntensityDistribution takes them
-  std::vector<std::vector<double>> cd;   // cd[az][pol]
+  std::vector<double> az, pol;          // as IntensityDistribution takes them
+  std::vector<std::vector<double>> cd;  // cd[az][pol]
 };
 
 inline double reference_lookup(const ReferenceTable& t, double a, double p) {
@@ -49,6 +50,28 @@ inline double reference_intensity(const ReferenceTable& t, Vec3 aim, Vec3 c0, co
   }
   const double h = std::atan2(x, -z) * deg, v = std::asin(std::clamp(y, -1.0, 1.0)) * deg;
   return reference_lookup(t, h, v);
+}
+
+// A random table for the random-placement tests: type C (70%: 30 or 45 degree planes, polar
+// angles to 90 or 180) or B, a fifth of the values 0, the rest up to 5000 cd.
+inline ReferenceTable random_table(RandomGeometry& g) {
+  ReferenceTable t;
+  if (g.chance(0.7)) {
+    t.type = photometry::PhotometricType::kC;
+    const double step = g.chance(0.5) ? 30 : 45;
+    for (double a = 0; a <= 360; a += step) t.az.push_back(a);
+    const double top = g.chance(0.5) ? 90 : 180;
+    for (double p = 0; p <= top; p += 15) t.pol.push_back(p);
+  } else {
+    t.type = photometry::PhotometricType::kB;
+    for (double a = -90; a <= 90; a += 30) t.az.push_back(a);
+    for (double p = -90; p <= 90; p += 22.5) t.pol.push_back(p);
+  }
+  t.cd.assign(t.az.size(), std::vector<double>(t.pol.size()));
+  for (auto& plane : t.cd)
+    for (double& v : plane) v = g.chance(0.2) ? 0 : g.uniform(0, 5000);
+  if (t.type == photometry::PhotometricType::kC) t.cd.back() = t.cd.front();
+  return t;
 }
 
 }  // namespace luxbound::testing

@@ -25,26 +25,6 @@ using testing::ReferenceTable;
 
 constexpr double kPi = std::numbers::pi;
 
-ReferenceTable random_table(testing::RandomGeometry& g) {
-  ReferenceTable t;
-  if (g.chance(0.7)) {
-    t.type = photometry::PhotometricType::kC;
-    const double step = g.chance(0.5) ? 30 : 45;
-    for (double a = 0; a <= 360; a += step) t.az.push_back(a);
-    const double top = g.chance(0.5) ? 90 : 180;
-    for (double p = 0; p <= top; p += 15) t.pol.push_back(p);
-  } else {
-    t.type = photometry::PhotometricType::kB;
-    for (double a = -90; a <= 90; a += 30) t.az.push_back(a);
-    for (double p = -90; p <= 90; p += 22.5) t.pol.push_back(p);
-  }
-  t.cd.assign(t.az.size(), std::vector<double>(t.pol.size()));
-  for (auto& plane : t.cd)
-    for (double& v : plane) v = g.chance(0.2) ? 0 : g.uniform(0, 5000);
-  if (t.type == photometry::PhotometricType::kC) t.cd.back() = t.cd.front();
-  return t;
-}
-
 struct Placement {
   ReferenceTable table;
   Scene scene;  // one AREA luminaire
@@ -53,7 +33,7 @@ struct Placement {
 
 Placement random_placement(testing::RandomGeometry& g) {
   Placement p;
-  p.table = random_table(g);
+  p.table = testing::random_table(g);
   Luminaire l;
   l.id = "area";
   l.distribution = std::make_shared<photometry::IntensityDistribution>(p.table.type, p.table.az,

@@ -35,8 +35,8 @@ Scene one_luminaire(const ReferenceTable& t, const Vec3& at, Vec3 aim = {0, 0, -
   return s;
 }
 
-const ReferenceTable kIsotropic{photometry::PhotometricType::kC, {0}, {0, 90, 180},
-                                {{1000, 1000, 1000}}};
+const ReferenceTable kIsotropic{
+    photometry::PhotometricType::kC, {0}, {0, 90, 180}, {{1000, 1000, 1000}}};
 
 // The six faces of an axis-aligned box, outward.
 std::vector<ConvexPolygon> box(const Vec3& lo, const Vec3& hi) {
@@ -186,31 +186,11 @@ TEST(DirectLightTest, BatwingFileBetweenMeasuredAnglesAndOnFolds) {
   EXPECT_EQ(checked, 32 * 7);
 }
 
-ReferenceTable random_table(testing::RandomGeometry& g) {
-  ReferenceTable t;
-  if (g.chance(0.7)) {
-    t.type = photometry::PhotometricType::kC;
-    const double step = g.chance(0.5) ? 30 : 45;
-    for (double a = 0; a <= 360; a += step) t.az.push_back(a);
-    const double top = g.chance(0.5) ? 90 : 180;
-    for (double p = 0; p <= top; p += 15) t.pol.push_back(p);
-  } else {
-    t.type = photometry::PhotometricType::kB;
-    for (double a = -90; a <= 90; a += 30) t.az.push_back(a);
-    for (double p = -90; p <= 90; p += 22.5) t.pol.push_back(p);
-  }
-  t.cd.assign(t.az.size(), std::vector<double>(t.pol.size()));
-  for (auto& plane : t.cd)
-    for (double& v : plane) v = g.chance(0.2) ? 0 : g.uniform(0, 5000);
-  if (t.type == photometry::PhotometricType::kC) t.cd.back() = t.cd.front();
-  return t;
-}
-
 TEST(DirectLightTest, ElementRangesContainDenseSamplesOverRandomPlacements) {
   testing::RandomGeometry g(2026);
   int partial = 0, hidden_samples = 0, samples = 0;
   for (int trial = 0; trial < 10000; ++trial) {
-    const ReferenceTable t = random_table(g);
+    const ReferenceTable t = testing::random_table(g);
     const Vec3 at = g.point_in_box(2);
     const Vec3 aim = g.unit_vector();
     Vec3 c0 = g.unit_vector();
@@ -246,9 +226,9 @@ TEST(DirectLightTest, ElementRangesContainDenseSamplesOverRandomPlacements) {
       const double h = dot(element.normal, to), r = norm(to);
       bool blocked = false;
       for (const ConvexPolygon& o : occluders) blocked |= testing::segment_blocked(p, at, o);
-      const double e = h > 0 && !blocked
-                           ? testing::reference_intensity(t, aim, c0, (p - at) / r) * h / (r * r * r)
-                           : 0;
+      const double e = h > 0 && !blocked ? testing::reference_intensity(t, aim, c0, (p - at) / r) *
+                                               h / (r * r * r)
+                                         : 0;
       ++samples;
       hidden_samples += blocked;
       (blocked ? some_hidden : some_lit) = true;
@@ -266,7 +246,7 @@ TEST(DirectLightTest, ElementRangesContainDenseSamplesOverRandomPlacements) {
 TEST(DirectLightTest, ElementMeanRangesContainAQuadratureOfTheMean) {
   testing::RandomGeometry g(15);
   for (int trial = 0; trial < 200; ++trial) {
-    const ReferenceTable t = random_table(g);
+    const ReferenceTable t = testing::random_table(g);
     const Vec3 at = g.point_in_box(1), aim = g.unit_vector();
     const Vec3 c0 = cross(aim, g.unit_vector());
     const Scene s = one_luminaire(t, at, aim, c0);
@@ -290,7 +270,9 @@ TEST(DirectLightTest, ElementMeanRangesContainAQuadratureOfTheMean) {
             const Vec3 p = a + (b - a) * u + (c - a) * v;
             const Vec3 to = at - p;
             const double r = norm(to), h = dot(e.normal, to);
-            if (h > 0) sum += testing::reference_intensity(t, aim, c0, (p - at) / r) * h / (r * r * r) * cell;
+            if (h > 0)
+              sum +=
+                  testing::reference_intensity(t, aim, c0, (p - at) / r) * h / (r * r * r) * cell;
             area += cell;
           }
         }
@@ -307,8 +289,8 @@ TEST(DirectLightTest, ElementRangeNarrowsAsTheElementShrinks) {
   const DirectLight d(s, {});
   double last = 1e300;
   for (double half = 1; half > 1e-3; half /= 4) {
-    const ConvexPolygon e =
-        polygon({{1 - half, -half, 0}, {1 + half, -half, 0}, {1 + half, half, 0}, {1 - half, half, 0}});
+    const ConvexPolygon e = polygon(
+        {{1 - half, -half, 0}, {1 + half, -half, 0}, {1 + half, half, 0}, {1 - half, half, 0}});
     const Range r = d.over_element(e, -1).at_points;
     const double centre = 1000 * 3 / std::pow(10.0, 1.5);
     EXPECT_LE(r.lower, centre);

@@ -141,6 +141,32 @@ AngleBox direction_box(const PolarFrame& f, const Vec3& w) {
   return b;
 }
 
+namespace {
+
+// The azimuth interval of `directions` (none on the pole's line, so their azimuths span less
+// than 180 degrees), widened by the margin of b's polar range; full when nearly edge-on about
+// the axis, where the interval is not to be trusted.
+void set_azimuth_span(const PolarFrame& f, std::span<const Vec3> directions, AngleBox& b) {
+  const double ref = std::atan2(dot(directions[0], f.u90), dot(directions[0], f.u0)) * kDeg;
+  double lo = 0, hi = 0;
+  for (const Vec3& d : directions) {
+    double delta = std::atan2(dot(d, f.u90), dot(d, f.u0)) * kDeg - ref;
+    if (delta > 180) delta -= 360;
+    if (delta <= -180) delta += 360;
+    lo = std::min(lo, delta);
+    hi = std::max(hi, delta);
+  }
+  if (hi - lo >= 179) {
+    b.full_azimuth = true;
+  } else {
+    const double m = azimuth_margin(b.pol_lo, b.pol_hi);
+    b.az_lo = ref + lo - m;
+    b.az_hi = ref + hi + m;
+  }
+}
+
+}  // namespace
+
 AngleBox polygon_box(const PolarFrame& f, const Vec3& from, std::span<const Vec3> vertices,
                      const Vec3& n) {
   AngleBox b;
@@ -158,24 +184,9 @@ AngleBox polygon_box(const PolarFrame& f, const Vec3& from, std::span<const Vec3
   if (!b.full_azimuth) {
     // The pole's line misses the polygon, so the azimuths of its points form an interval
     // shorter than 180 degrees spanned by the vertices.
-    const Vec3 first = vertices[0] - from;
-    const double ref = std::atan2(dot(first, f.u90), dot(first, f.u0)) * kDeg;
-    double lo = 0, hi = 0;
-    for (const Vec3& v : vertices) {
-      const Vec3 d = v - from;
-      double delta = std::atan2(dot(d, f.u90), dot(d, f.u0)) * kDeg - ref;
-      if (delta > 180) delta -= 360;
-      if (delta <= -180) delta += 360;
-      lo = std::min(lo, delta);
-      hi = std::max(hi, delta);
-    }
-    if (hi - lo >= 179) {
-      b.full_azimuth = true;  // nearly edge-on about the axis: do not trust the interval
-    } else {
-      const double m = azimuth_margin(b.pol_lo, b.pol_hi);
-      b.az_lo = ref + lo - m;
-      b.az_hi = ref + hi + m;
-    }
+    std::vector<Vec3> directions;
+    for (const Vec3& v : vertices) directions.push_back(v - from);
+    set_azimuth_span(f, directions, b);
   }
   return b;
 }
@@ -233,23 +244,7 @@ AngleBox difference_box(const PolarFrame& f, std::span<const Vec3> to, std::span
   b.pol_lo = pole_in ? 0 : std::max(0.0, near - kAngleMargin);
   b.pol_hi = anti_in ? 180 : std::min(180.0, 180 - far + kAngleMargin);
   b.full_azimuth = pole_in || anti_in || b.pol_lo < kPoleAngle || b.pol_hi > 180 - kPoleAngle;
-  if (b.full_azimuth) return b;
-  const double ref = std::atan2(dot(g[0], f.u90), dot(g[0], f.u0)) * kDeg;
-  double lo = 0, hi = 0;
-  for (const Vec3& d : g) {
-    double delta = std::atan2(dot(d, f.u90), dot(d, f.u0)) * kDeg - ref;
-    if (delta > 180) delta -= 360;
-    if (delta <= -180) delta += 360;
-    lo = std::min(lo, delta);
-    hi = std::max(hi, delta);
-  }
-  if (hi - lo >= 179) {
-    b.full_azimuth = true;
-  } else {
-    const double m = azimuth_margin(b.pol_lo, b.pol_hi);
-    b.az_lo = ref + lo - m;
-    b.az_hi = ref + hi + m;
-  }
+  if (!b.full_azimuth) set_azimuth_span(f, g, b);
   return b;
 }
 
