@@ -12,9 +12,11 @@ if(LUXBOUND_SANITIZE)
   add_dependencies(sanitize-tests-core ${engine_tests}
     scene_json_test json_shape_test scene_validation_test scene_conversion_test
     result_conversion_test result_from_proto_test demo_scene_test text_escape_test
+    lighting_requirements_test lighting_report_test
     obj_import_test luxbound_ff_test
     scene_json_fuzzer_replay obj_import_fuzzer_replay ff_request_fuzzer_replay
     intensity_distribution_test ies_parser_test ldt_parser_test photometric_summary_test
+    luminous_opening_test
     photometry_fuzzer_replay)
   add_custom_target(sanitize-tests)
   add_dependencies(sanitize-tests sanitize-tests-core lighting_analysis_service_test
