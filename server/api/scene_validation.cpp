@@ -1,6 +1,5 @@
 #include "server/api/scene_validation.h"
 
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -18,8 +17,8 @@
 #include "luxbound/photometry/photometry.h"
 #include "luxbound/polygon.h"
 #include "luxbound/vec3.h"
-#include "server/api/lighting_requirements.h"
 #include "server/api/area_model_check.h"
+#include "server/api/lighting_requirements.h"
 #include "server/api/scene_limits.h"
 
 namespace luxbound::api {
