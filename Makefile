@@ -90,9 +90,10 @@ SANITIZE_SWEEP_PAIRS ?= 10000
 # the gcc tree and about 9 minutes here; the engine's form factor is in the other tests of its
 # file. The solver's tests for the residual scheme (their /residual instances) take 10-20 times
 # their gcc time here (the Cornell one over 5 minutes); residual_scheme_test runs that scheme
-# under the sanitizers instead. The PostgreSQL tests (label postgresql) run real servers,
-# which this tree does not build.
-SANITIZE_EXCLUDE := _NOT_BUILT|PointFormFactor.MatchesCubatureAtRandomConfigurations|/residual$(SANITIZE_LEFT_OUT)
+# under the sanitizers instead. The cluster linking's thread-count test (a minute here) repeats
+# what its other tests run. The PostgreSQL tests (label postgresql) run real servers, which
+# this tree does not build.
+SANITIZE_EXCLUDE := _NOT_BUILT|PointFormFactor.MatchesCubatureAtRandomConfigurations|/residual|ClusterLinking.ResultsDoNotDependOnTheThreadCount$(SANITIZE_LEFT_OUT)
 
 fuzz-configure: deps
 	cmake -S . -B $(FUZZ_DIR) -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 \

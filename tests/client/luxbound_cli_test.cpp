@@ -41,7 +41,7 @@ RunResult run_luxbound(const std::vector<std::string>& args) {
 TEST(LuxboundSolve, DemoPrintsTheWorkPlaneAndAVerdictAndWritesTheResult) {
   const std::string result_path = temp_path("demo_result.json");
   const RunResult run =
-      run_luxbound({"solve", "--demo", "--max-seconds", "20", "--out", result_path});
+      run_luxbound({"solve", "--demo", "--max-elements", "20000", "--out", result_path});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_THAT(run.out, HasSubstr("workplane (12 x 7 points): E_min "));
   EXPECT_THAT(run.out, HasSubstr("floor"));
