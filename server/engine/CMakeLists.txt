@@ -2,6 +2,8 @@
 add_library(luxbound_engine
   src/math/polygon.cpp
   src/formfactor/point_form_factor.cpp
+  src/formfactor/point_moment.cpp
+  src/math/dilogarithm.cpp
   src/formfactor/tangent_frame.cpp
   src/math/convex2d.cpp
   src/math/polygon_distance.cpp

@@ -84,9 +84,21 @@ class CubatureFormFactor {
     }
   }
 
+  // The kernel's integral and its first moment, integral of K (y - c), together.
+  struct Integral {
+    double F = 0;
+    Vec3 moment;
+    Integral operator+(const Integral& o) const { return {F + o.F, moment + o.moment}; }
+  };
+
   double operator()(const Vec3& x, const Vec3& n, const std::vector<Vec3>& emitter,
                     const Vec3& ns) {
-    if (dot(ns, x - emitter[0]) <= 0) return 0;
+    return integrate(x, n, emitter, ns, x).F;
+  }
+
+  Integral integrate(const Vec3& x, const Vec3& n, const std::vector<Vec3>& emitter, const Vec3& ns,
+                     const Vec3& c) {
+    if (dot(ns, x - emitter[0]) <= 0) return {};
     std::vector<Vec3> clipped;
     for (size_t i = 0; i < emitter.size(); ++i) {
       const Vec3 a = emitter[i], b = emitter[(i + 1) % emitter.size()];
@@ -94,43 +106,50 @@ class CubatureFormFactor {
       if (ha > 0) clipped.push_back(a);
       if ((ha > 0) != (hb > 0)) clipped.push_back(a + (b - a) * (ha / (ha - hb)));
     }
-    if (clipped.size() < 3) return 0;
-    double total = 0;
+    if (clipped.size() < 3) return {};
+    Integral total;
     for (size_t i = 1; i + 1 < clipped.size(); ++i) {
-      total += adapt(x, n, ns, clipped[0], clipped[i], clipped[i + 1], 0);
+      total = total + adapt(x, n, ns, c, clipped[0], clipped[i], clipped[i + 1], 0);
     }
     return total;
   }
 
  private:
-  double rule(const Vec3& x, const Vec3& n, const Vec3& ns, const Vec3& a, const Vec3& b,
-              const Vec3& c) const {
-    // Duffy map (u, v) in [0,1]^2 -> a + u (b - a) + u v (c - b), Jacobian u * 2 * area.
-    const double twice_area = norm(cross(b - a, c - a));
-    double sum = 0;
+  Integral rule(const Vec3& x, const Vec3& n, const Vec3& ns, const Vec3& c, const Vec3& a,
+                const Vec3& b, const Vec3& cc) const {
+    // Duffy map (u, v) in [0,1]^2 -> a + u (b - a) + u v (cc - b), Jacobian u * 2 * area.
+    const double twice_area = norm(cross(b - a, cc - a));
+    Integral sum;
     for (int i = 0; i < 8; ++i) {
       for (int j = 0; j < 8; ++j) {
         const double u = nodes_[i], v = nodes_[j];
-        const Vec3 y = a + (b - a) * u + (c - b) * (u * v);
+        const Vec3 y = a + (b - a) * u + (cc - b) * (u * v);
         const Vec3 d = y - x;
         const double r2 = dot(d, d);
         const double k =
             std::max(0.0, dot(n, d)) * std::max(0.0, -dot(ns, d)) / (std::numbers::pi * r2 * r2);
-        sum += weights_[i] * weights_[j] * u * k;
+        const double wk = weights_[i] * weights_[j] * u * k * twice_area;
+        sum.F += wk;
+        sum.moment += (y - c) * wk;
       }
     }
-    return sum * twice_area;
+    return sum;
   }
 
-  double adapt(const Vec3& x, const Vec3& n, const Vec3& ns, const Vec3& a, const Vec3& b,
-               const Vec3& c, int depth) {
-    const double whole = rule(x, n, ns, a, b, c);
-    const Vec3 ab = (a + b) * 0.5, bc = (b + c) * 0.5, ca = (c + a) * 0.5;
-    const double parts = rule(x, n, ns, a, ab, ca) + rule(x, n, ns, ab, b, bc) +
-                         rule(x, n, ns, ca, bc, c) + rule(x, n, ns, ab, bc, ca);
-    if (depth >= 12 || std::fabs(parts - whole) <= rel_tol_ * std::fabs(parts)) return parts;
-    return adapt(x, n, ns, a, ab, ca, depth + 1) + adapt(x, n, ns, ab, b, bc, depth + 1) +
-           adapt(x, n, ns, ca, bc, c, depth + 1) + adapt(x, n, ns, ab, bc, ca, depth + 1);
+  Integral adapt(const Vec3& x, const Vec3& n, const Vec3& ns, const Vec3& c, const Vec3& a,
+                 const Vec3& b, const Vec3& cc, int depth) {
+    const Integral whole = rule(x, n, ns, c, a, b, cc);
+    const Vec3 ab = (a + b) * 0.5, bc = (b + cc) * 0.5, ca = (cc + a) * 0.5;
+    const Integral parts = rule(x, n, ns, c, a, ab, ca) + rule(x, n, ns, c, ab, b, bc) +
+                           rule(x, n, ns, c, ca, bc, cc) + rule(x, n, ns, c, ab, bc, ca);
+    // The moment to the same tolerance, on the scale of |y - c| F.
+    const double scale = norm(a - c) + norm(b - c) + norm(cc - c);
+    const bool converged =
+        std::fabs(parts.F - whole.F) <= rel_tol_ * std::fabs(parts.F) &&
+        norm(parts.moment - whole.moment) <= rel_tol_ * scale * std::fabs(parts.F);
+    if (depth >= 12 || converged) return parts;
+    return adapt(x, n, ns, c, a, ab, ca, depth + 1) + adapt(x, n, ns, c, ab, b, bc, depth + 1) +
+           adapt(x, n, ns, c, ca, bc, cc, depth + 1) + adapt(x, n, ns, c, ab, bc, ca, depth + 1);
   }
 
   double rel_tol_;

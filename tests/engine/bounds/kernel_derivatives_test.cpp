@@ -141,7 +141,8 @@ TEST(KernelDerivatives, PairBoundsHoldAtSampledPointPairs) {
     if (!smooth_pair(g, i, r, s)) continue;
     ++pairs;
     const PairExtent e = pair_extent(r, s);
-    const double gb = source_gradient_bound(e), hb = receiver_hessian_bound(e);
+    const double gb = source_gradient_bound(e), hb = receiver_hessian_bound(e),
+                 sb = source_hessian_bound(e);
     for (int k = 0; k < 20; ++k) {
       const Vec3 y = sample(g, r), z = sample(g, s);
       const Vec3 t = tangent(g, s.normal), u = tangent(g, r.normal), w = tangent(g, r.normal);
@@ -149,6 +150,16 @@ TEST(KernelDerivatives, PairBoundsHoldAtSampledPointPairs) {
           << "pair " << i;
       ASSERT_LE(std::fabs(kernel_receiver_second_derivative(y, r.normal, z, s.normal, u, w)), hb)
           << "pair " << i;
+      // Along the source's plane: long-double central differences of the kernel in z.
+      const Vec3 t2 = tangent(g, s.normal);
+      const LVec ly(y), lz(z), nr(r.normal), ns(s.normal), lt(t), lt2(t2);
+      const long double h = 1e-4L * e.r_min;
+      const long double d2k =
+          (kernel_ld(ly, nr, lz + (lt + lt2) * h, ns) - kernel_ld(ly, nr, lz + (lt - lt2) * h, ns) -
+           kernel_ld(ly, nr, lz - (lt - lt2) * h, ns) +
+           kernel_ld(ly, nr, lz - (lt + lt2) * h, ns)) /
+          (4 * h * h);
+      ASSERT_LE(std::fabs(static_cast<double>(d2k)), sb * (1 + 1e-4)) << "pair " << i;
     }
   }
 }

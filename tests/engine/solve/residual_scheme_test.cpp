@@ -81,6 +81,7 @@ SolveResult solved(const Scene& scene, Scheme scheme, int64_t max_elements) {
 // interreflections, the residual scheme's are much narrower for the same number of elements.
 TEST(ResidualScheme, NarrowerThanTheConstantSchemeWhereAllLinksAreFar) {
   const Scene plates = facing_plates();
+  double previous = 0;
   for (int64_t budget : {300, 1200}) {
     const SolveResult constant = solved(plates, Scheme::kConstant, budget);
     const SolveResult residual = solved(plates, Scheme::kResidual, budget);
@@ -97,11 +98,15 @@ TEST(ResidualScheme, NarrowerThanTheConstantSchemeWhereAllLinksAreFar) {
       EXPECT_LE(q.lower, c.upper) << "cell " << i;
       EXPECT_GE(q.upper, c.lower) << "cell " << i;
     }
-    // Measured 0.96x at 300 elements and 0.58x at 1200 (the residual width falls about like
-    // h^1.5 here, the constant one like h^0.8).
+    // Measured 0.20x at 300 elements and 0.072x at 1200: the residual width falls like h^2.3
+    // here (the slope's transfer exact, 6c), the constant one like h^0.8. Asserted with room:
+    // 2.5x narrower than the constant scheme at 300, 6.7x at 1200, and 2.8x narrower from 300
+    // to 1200 (h^1.5).
+    EXPECT_LT(wr, (budget == 300 ? 0.4 : 0.15) * wc);
     if (budget == 1200) {
-      EXPECT_LT(wr, 0.75 * wc);
+      EXPECT_LT(wr, previous / 2.8);
     }
+    previous = wr;
   }
 }
 

@@ -86,6 +86,13 @@ double receiver_hessian_bound(const PairExtent& e) {
   return (1 + kRounding) * e.a_max / std::numbers::pi * (8 / r5 + 28 * e.b_max / (r5 * r));
 }
 
+double source_hessian_bound(const PairExtent& e) {
+  PairExtent swapped = e;
+  std::swap(swapped.a_min, swapped.b_min);
+  std::swap(swapped.a_max, swapped.b_max);
+  return receiver_hessian_bound(swapped);
+}
+
 double polar_moment(const ConvexPolygon& source) {
   const auto& v = source.vertices;
   Vec3 c;

@@ -48,6 +48,10 @@ double source_moment_bound(const ConvexPolygon& receiver, const ConvexPolygon& s
 // (a_max / pi) (8 / r_min^5 + 28 b_max / r_min^6) (MATH.md 6d); +infinity unless smooth().
 double receiver_hessian_bound(const PairExtent& e);
 
+// The same along the source plane (unit t, w with n_S.t = n_S.w = 0): the kernel is
+// symmetric in its two ends, so the bound is the receiver's with a and b exchanged.
+double source_hessian_bound(const PairExtent& e);
+
 // sigma^2 = sup over y in R of sum_i lambda_i(y) |y - v_i|^2 for the interpolation I at R's
 // vertices: linear on a triangle (the circumradius^2, or the longest edge^2 / 4 when the
 // circumcentre is outside), bilinear on a parallelogram ((|e_1|^2 + |e_2|^2) / 4).

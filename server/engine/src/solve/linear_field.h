@@ -3,9 +3,11 @@
 // element's area centroid (so b is l's mean over it) and g tangent to its plane.
 #pragma once
 
+#include <array>
 #include <span>
 
 #include "luxbound/polygon.h"
+#include "luxbound/tangent_frame.h"
 #include "luxbound/vec3.h"
 
 namespace luxbound {
@@ -30,12 +32,20 @@ Vec3 area_centroid(const ConvexPolygon& p);
 LinearField fit_to_vertices(const ConvexPolygon& p, const Vec3& centroid,
                             std::span<const double> values);
 
-// A parent's field from its children's (MATH.md 6a): b is the children's area-weighted mean,
-// the slope a least-squares fit through their centroid values. Any field would do: the parent's
-// error bounds are measured against it (largest_deviation).
+// A parent's field from its children's (MATH.md 6a): the L2 projection of the piecewise
+// linear field onto linear functions over the parent (b the area-weighted mean, g from the
+// second moments), so that what is left, child - parent, integrates to zero against every
+// linear function over the parent: a source's transfer then errs only by the kernel's
+// curvature times that deviation (residual_scheme.cpp). The parent's error bounds are
+// measured against it (largest_deviation).
 LinearField fit_to_children(const ConvexPolygon& parent, const Vec3& centroid,
                             std::span<const LinearField> children,
-                            std::span<const double> child_areas);
+                            std::span<const ConvexPolygon> child_shapes);
+
+// The integral of (z - about)(z - about)^T over the polygon in `frame`'s plane
+// coordinates: {xx, xy, yy}.
+std::array<double, 3> second_moment(const ConvexPolygon& p, const TangentFrame& frame,
+                                    const Vec3& about);
 
 // max over the child's vertices of child(v) - parent(v): with the child's own error bound e+,
 // the parent's is e+ plus this (the difference of two linear functions peaks at a vertex).

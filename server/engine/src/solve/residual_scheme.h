@@ -31,6 +31,17 @@ struct ElementDirect {
   std::array<double, 4> at_vertex{};
 };
 
+class DirectLight;
+
+// Direct light on one leaf's residual grid (element_grid.h), kept between passes since it
+// depends on the geometry alone: its estimates at the grid points and, per sub-triangle, a
+// range valid at every point of it.
+struct DirectGrid {
+  int grid = 0;  // m, or 0: not computed
+  std::vector<double> at_points;
+  std::vector<Range> over_triangles;
+};
+
 struct ResidualInputs {
   const Scene& scene;
   const std::vector<Element>& elements;  // with the constant scheme's bounds, all valid
@@ -45,6 +56,9 @@ struct ResidualInputs {
   const SceneClosure* closure = nullptr;
   std::vector<double>* missing_share = nullptr;
   std::span<const ElementDirect> direct = {};  // per element, or empty: no luminaires
+  // The luminaires, for the grids (with `direct`), and a cache of the grids per element.
+  const DirectLight* direct_light = nullptr;
+  std::vector<DirectGrid>* direct_grids = nullptr;
 };
 
 struct ResidualOptions {
@@ -61,9 +75,10 @@ struct ResidualRanges {
   // everywhere, as the constant scheme's), lux and lm/m^2.
   std::vector<Range> irradiance, mean_irradiance, radiosity;
   std::vector<Range> points;  // per ResidualInputs::points
-  // What refinement needs (6f), per element: the slope |g| of its radiosity estimate, and for
-  // leaves the width of their residual enclosure (what splitting the leaf narrows).
-  std::vector<double> slope, residual_width;
+  // What refinement needs (6f), per element: the slope |g| of its radiosity estimate, the
+  // width of its radiosity error bounds (B - l_B), and for leaves the width of their residual
+  // enclosure (what splitting the leaf narrows).
+  std::vector<double> slope, error_width, residual_width;
   int64_t form_factor_evaluations = 0;
   int64_t peak_bytes = 0;  // the most the pass held at once (its per-element and per-term tables)
 };

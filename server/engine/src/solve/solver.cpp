@@ -187,7 +187,7 @@ class Solver {
   RefinableUncertainty refinable(const Link& l) const;
   // The residual scheme's share of a link that splitting its source narrows: the source
   // moment |g| m1 of MATH.md 6c (6f).
-  double source_moment_share(const Link& l, bool point) const;
+  double residual_source_share(const Link& l) const;
   // What ranks element links for splitting: their refinable uncertainty, or with Hanrahan's
   // heuristic (MATH.md 4) what the link carries, F B, not how uncertain it is.
   double split_score(const Link& l) const;
@@ -234,11 +234,12 @@ class Solver {
   std::vector<Range> residual_points_;         // per point, the residual scheme's range (or none)
   std::unique_ptr<DirectLight> direct_;        // null without luminaires
   std::vector<ElementDirect> element_direct_;  // per element once update_direct() ran
+  std::vector<DirectGrid> direct_grids_;       // the residual scheme's, per element
   std::vector<Range> element_direct_mean_;     // the range of its mean over each element
   std::vector<Range> point_direct_;            // per output point
   // Per element, from the last residual pass (MATH.md 6f): the slope of its radiosity
   // estimate and, for leaves, the width of their residual enclosure.
-  std::vector<double> residual_slope_, residual_width_;
+  std::vector<double> residual_slope_, residual_error_width_, residual_width_;
   int64_t residual_bytes_ = 0;           // what the last residual pass held at its peak
   std::optional<SceneClosure> closure_;  // built for the residual scheme
   std::vector<double> missing_share_;    // per element, from closure_ (NaN: not yet)
@@ -834,9 +835,10 @@ void Solver::apply_residual_scheme(int grid) {
   o.stop = [this] { return cancelled() || !time_left(); };
   if (!closure_) closure_.emplace(scene_, method_);
   missing_share_.resize(el.size(), std::numeric_limits<double>::quiet_NaN());
+  direct_grids_.resize(el.size());
   const ResidualRanges r =
       residual_ranges({scene_, el, links_, links_into_, point_links_, links_of_point_, points,
-                       &*closure_, &missing_share_, element_direct_},
+                       &*closure_, &missing_share_, element_direct_, direct_.get(), &direct_grids_},
                       o);
   form_factor_evaluations_.fetch_add(r.form_factor_evaluations, std::memory_order_relaxed);
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -863,23 +865,30 @@ void Solver::apply_residual_scheme(int grid) {
   residual_points_ = r.points;
   residual_bytes_ = r.peak_bytes;
   residual_slope_ = r.slope;
+  residual_error_width_ = r.error_width;
   residual_width_ = r.residual_width;
 }
 
-double Solver::source_moment_share(const Link& l, bool point) const {
+// What splitting a link's source would narrow in the residual scheme (6f): the part of the
+// source's radiosity error that its children do not have (how far B is from one linear field
+// across it), and for an occluded link the first-order moment of 6c, which halves with the
+// source's size (unoccluded links carry the slope exactly).
+double Solver::residual_source_share(const Link& l) const {
   if (static_cast<size_t>(l.source) >= residual_slope_.size()) return 0;
   const auto& el = tree_.elements();
   const Element& s = el[l.source];
-  const double slope = residual_slope_[l.source];
-  if (!(slope > 0)) return 0;
-  double radius = 0;
-  for (const Vec3& v : s.poly.vertices) radius = std::max(radius, norm(v - s.centre));
-  double share = slope * l.f_max * radius;  // the first-order bound of 6c
-  if (l.candidates.empty()) {
-    const PairExtent pair =
-        point ? pair_extent(points_[l.receiver].position, points_[l.receiver].normal, s.poly)
-              : pair_extent(el[l.receiver].poly, s.poly);
-    share = std::min(share, slope * source_gradient_bound(pair) * polar_moment(s.poly));
+  double share = 0;
+  // (Children made since the last residual pass have no error width yet.)
+  if (!s.leaf() && static_cast<size_t>(s.first_child + 3) < residual_error_width_.size()) {
+    double children = 0;
+    for (int c = s.first_child; c < s.first_child + 4; ++c)
+      children = std::max(children, residual_error_width_[c]);
+    share += l.f_max * std::max(0.0, residual_error_width_[l.source] - children);
+  }
+  if (!l.candidates.empty()) {
+    double radius = 0;
+    for (const Vec3& v : s.poly.vertices) radius = std::max(radius, norm(v - s.centre));
+    share += residual_slope_[l.source] * l.f_max * radius;
   }
   return share;
 }
@@ -957,7 +966,8 @@ void Solver::update_direct() {
     d.range = r.at_points;
     element_direct_mean_[first + k] = r.mean;
     for (size_t v = 0; v < e.poly.vertices.size() && v < 4; ++v)
-      d.at_vertex[v] = direct_->estimate_at_point(e.poly.vertices[v], e.poly.normal, e.root_polygon);
+      d.at_vertex[v] =
+          direct_->estimate_at_point(e.poly.vertices[v], e.poly.normal, e.root_polygon);
   });
 }
 
@@ -1113,9 +1123,8 @@ double Solver::split_score(const Link& l) const {
   if (targets_.criterion == Criterion::kHanrahan) return l.f_est * tree_.elements()[l.source].b_est;
   const RefinableUncertainty u = refinable(l);
   // The ranges are the intersection of both schemes': refine for both.
-  const double moment =
-      residual_scheme() && l.candidates.empty() ? source_moment_share(l, false) : 0;
-  return u.form_factor + u.source + moment;
+  const double residual = residual_scheme() ? residual_source_share(l) : 0;
+  return u.form_factor + u.source + residual;
 }
 
 std::optional<Solver::Split> Solver::plan_element_split(int index) {
@@ -1133,12 +1142,10 @@ std::optional<Solver::Split> Solver::plan_element_split(int index) {
   const bool r_ok = r.poly.diameter >= min_size, s_ok = s.poly.diameter >= min_size;
   if (!r_ok && !s_ok) return std::nullopt;
   const RefinableUncertainty u = refinable(parent);
-  // With the residual scheme, an unoccluded link's source moment is narrowed by splitting
-  // the source.
-  const double moment =
-      residual_scheme() && parent.candidates.empty() ? source_moment_share(parent, false) : 0;
+  // With the residual scheme, splitting the source narrows its share of 6f.
+  const double residual = residual_scheme() ? residual_source_share(parent) : 0;
   const bool split_receiver =
-      r_ok && (!s_ok || (u.source + moment <= u.form_factor &&
+      r_ok && (!s_ok || (u.source + residual <= u.form_factor &&
                          kSourceSplitRatio * r.poly.diameter >= s.poly.diameter));
   const int side = split_receiver ? parent.receiver : parent.source;
   if (el[side].leaf() && !tree_.subdivide(side)) return std::nullopt;
@@ -1228,7 +1235,7 @@ bool Solver::refine_round(const SolveResult& current) {
     for (int li : links_of_point_[p]) {
       const RefinableUncertainty r = refinable(point_links_[li]);
       const double share = r.form_factor + r.source +
-                           (residual_scheme() ? source_moment_share(point_links_[li], true) : 0);
+                           (residual_scheme() ? residual_source_share(point_links_[li]) : 0);
       worst = std::max(worst, share);
       total += share;
       u.push_back({share, li});
