@@ -60,9 +60,12 @@ struct CriterionInfo {
   Criterion criterion;
   const char* name;  // the engine/CLI name
   bool guaranteed;
+  Scheme scheme = Scheme::kConstant;
+  bool opt_in = false;  // run only when --criteria names it
 };
 
-// In the order of the brief: the bounding criteria first, then the two baselines.
+// In the order of the brief: the bounding criteria first, then the two baselines; then the
+// residual scheme (README, "The residual scheme"), on request.
 constexpr CriterionInfo kCriteria[] = {
     {Criterion::kExhaustive, "exhaustive", true},
     {Criterion::kExhaustiveLinear, "linear", true},
@@ -70,6 +73,7 @@ constexpr CriterionInfo kCriteria[] = {
     {Criterion::kSimple, "simple", true},
     {Criterion::kLischinskiSampled, "lischinski", false},
     {Criterion::kHanrahan, "hanrahan", false},
+    {Criterion::kExhaustive, "exhaustive-residual", true, Scheme::kResidual, true},
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -483,7 +487,7 @@ struct Options {
   double max_seconds = 20;
   std::vector<int64_t> budgets = {1000, 4000, 16000, 64000};
   std::set<std::string> scenes = {"cornell", "demo", "hard"};
-  std::set<std::string> criteria;  // empty: all
+  std::set<std::string> criteria;  // empty: all but the opt-in ones
   bool plot = true;
 };
 
@@ -656,11 +660,12 @@ int main(int argc, char** argv) {
       (void)solve(var.scene, warm);
     }
     for (const CriterionInfo& ci : kCriteria) {
-      if (!opt.criteria.empty() && !opt.criteria.count(ci.name)) continue;
+      if (opt.criteria.empty() ? ci.opt_in : !opt.criteria.count(ci.name)) continue;
       for (int64_t budget : opt.budgets) {
         Targets t;
         t.max_relative_width = kTargetRelativeWidth;
         t.criterion = ci.criterion;
+        t.scheme = ci.scheme;
         t.budget.max_elements = budget;
         t.budget.max_seconds = opt.max_seconds;
         std::cerr << "[" << var.key << "] " << ci.name << " max_elements=" << budget << " ..."
@@ -852,7 +857,9 @@ int main(int argc, char** argv) {
     for (size_t k = 0; k < opt.budgets.size(); ++k) gp << (k ? ", " : "") << opt.budgets[k];
     gp << "; at most " << fmt("%g", opt.max_seconds) << " s per run (checked between rounds)"
        << "; target relative width " << kTargetRelativeWidth << "\" font ',13'\n";
-    const char* colors[] = {"#1f77b4", "#2ca02c", "#d62728", "#9467bd", "#ff7f0e", "#8c564b"};
+    const char* colors[] = {"#1f77b4", "#2ca02c", "#d62728", "#9467bd",
+                            "#ff7f0e", "#8c564b", "#e377c2"};
+    static_assert(std::size(colors) == std::size(kCriteria));
     auto color_of = [&](const CriterionInfo* c) {
       for (size_t k = 0; k < std::size(kCriteria); ++k)
         if (&kCriteria[k] == c) return colors[k];
@@ -907,10 +914,16 @@ int main(int argc, char** argv) {
        << "unset logscale\nunset offsets\nset xrange [0:1]\nset yrange [0:1]\n"
        << "set key center center box spacing 1.4 font ',12'\n"
        << "plot ";
+    bool first_entry = true;
     for (size_t k = 0; k < std::size(kCriteria); ++k) {
-      gp << (k ? ", \\\n     " : "") << "NaN with linespoints lw 2 pt 7 lc rgb '" << colors[k]
-         << "' title '" << kCriteria[k].name
+      bool ran = false;  // the legend names the criteria that were run
+      for (const auto& variant_runs : runs)
+        for (const Run& r : variant_runs) ran |= r.criterion == &kCriteria[k];
+      if (!ran) continue;
+      gp << (first_entry ? "" : ", \\\n     ") << "NaN with linespoints lw 2 pt 7 lc rgb '"
+         << colors[k] << "' title '" << kCriteria[k].name
          << (kCriteria[k].guaranteed ? " (guaranteed)" : " (baseline, not guaranteed)") << "'";
+      first_entry = false;
     }
     gp << ", \\\n     NaN with linespoints lw 2 pt 7 lc rgb 'black' dt 1 title "
           "'solid: largest relative width (upper-lower)/upper'"
@@ -1015,7 +1028,7 @@ int main(int argc, char** argv) {
        << "| scene | ";
     std::vector<const CriterionInfo*> shown;
     for (const CriterionInfo& ci : kCriteria)
-      if (opt.criteria.empty() || opt.criteria.count(ci.name)) shown.push_back(&ci);
+      if (opt.criteria.empty() ? !ci.opt_in : opt.criteria.count(ci.name) > 0) shown.push_back(&ci);
     for (const CriterionInfo* ci : shown) md << ci->name << " 10% | " << ci->name << " 2% | ";
     md << "\n|---|";
     for (size_t k = 0; k < shown.size(); ++k) md << "---:|---:|";
