@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "luxbound/form_factor.h"
+#include "src/solve/linear_field.h"
 #include "support/form_factor_reference.h"
 #include "support/random_geometry.h"
 
@@ -15,17 +16,6 @@ using testing::CubatureFormFactor;
 using testing::RandomGeometry;
 
 ConvexPolygon polygon(const std::vector<Vec3>& v) { return *make_convex_polygon(v); }
-
-Vec3 area_centroid_of(const std::vector<Vec3>& v) {
-  Vec3 sum;
-  double area = 0;
-  for (size_t i = 1; i + 1 < v.size(); ++i) {
-    const double a = norm(cross(v[i] - v[0], v[i + 1] - v[0]));
-    sum += (v[0] + v[i] + v[i + 1]) * (a / 3);
-    area += a;
-  }
-  return sum / area;
-}
 
 // The moment and F against adaptive cubature of K (y - c) at random configurations: near and
 // far, facing, tilted, grazing, horizon-clipped, the point's foot inside and outside the source.
@@ -46,7 +36,7 @@ TEST(PointMoment, MatchesCubatureAtRandomConfigurations) {
         s.vertices[0] +
         (s.normal * height + (dir - s.normal * dot(dir, s.normal)) * rg.uniform(0, 2)) * s.diameter;
     const Vec3 n = rg.chance(0.3) ? -s.normal : rg.unit_vector();
-    const Vec3 c = rg.chance(0.5) ? area_centroid_of(e) : e[0];
+    const Vec3 c = rg.chance(0.5) ? area_centroid(s) : e[0];
     const auto ref = cubature.integrate(x, n, e, s.normal, c);
     if (ref.F < 1e-6) continue;
     const PointMoment got = point_moment(x, n, s, c);
@@ -78,7 +68,7 @@ TEST(PointMoment, LiesInTheSourcesPlane) {
     const ConvexPolygon s = polygon(e);
     const Vec3 x = s.normal * rg.log_uniform(1e-4, 10) + rg.point_in_box(1);
     const Vec3 n = rg.unit_vector();
-    const Vec3 c = area_centroid_of(e);
+    const Vec3 c = area_centroid(s);
     const PointMoment a = point_moment(x, n, s, c);
     if (a.F == 0) continue;
     EXPECT_TRUE(std::isfinite(a.abs_error));
