@@ -179,9 +179,9 @@ TEST_P(LuminaireSolve, AbsorbingRoomReceivesTheAreaLuminairesFlux) {
     Targets t;
     t.scheme = GetParam();
     budget(t);
-    // AREA's element ranges cost many times POINT's (5 s for both openings here): a smaller
-    // budget.
-    if (t.scheme == Scheme::kConstant) t.budget.max_elements = 5000;
+    // AREA's element ranges cost many times POINT's (5 s for both openings here), and the
+    // residual scheme takes them over every sub-triangle of its grid: smaller budgets.
+    t.budget.max_elements = t.scheme == Scheme::kConstant ? 5000 : 600;
     Scene s = closed_room(0);
     s.luminaires[0].model = LuminaireModel::kArea;
     s.luminaires[0].opening = opening;
@@ -194,7 +194,8 @@ TEST_P(LuminaireSolve, AbsorbingRoomReceivesTheAreaLuminairesFlux) {
     std::printf("AREA %s: flux range %.1f-%.1f lm, width %.2f%% of %.1f lm\n",
                 opening.disk ? "disk" : "rectangle", total.lower, total.upper,
                 100 * total.width() / phi, phi);
-    // Measured: 18.7% / 17.9% (constant, 5000 elements), 30.3% / 27.6% (residual, 1500).
+    // Measured: 18.7% / 17.9% (constant, 5000 elements), 27.9% / 26.3% (residual, 600; 18.7% /
+    // 17.7% at 1500, where it was 30.3% / 27.6% with the element ranges instead of the grid).
     EXPECT_LT(total.width(), (GetParam() == Scheme::kConstant ? 0.25 : 0.35) * phi);
   }
 }

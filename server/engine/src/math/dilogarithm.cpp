@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <complex>
 #include <numbers>
 
 namespace luxbound {
@@ -67,14 +66,16 @@ double from_logarithm(double x, double y) {
 
 // The defining series, for q <= 1/4: the tail after term j is below 2 q^(j+1) / (j+1)^2.
 double from_series(double q, double alpha) {
-  const std::complex<double> z = std::polar(q, alpha);
-  std::complex<double> power = z;
+  const double c = std::cos(alpha), sn = std::sin(alpha);
+  double px = q * c, py = q * sn, magnitude = q;  // (q e^{i alpha})^j and q^j
   double sum = 0;
   for (int j = 1; j < 200; ++j) {
-    sum += power.imag() / (static_cast<double>(j) * j);
-    const double next = std::abs(power) * q;
-    if (2 * next / ((j + 1.0) * (j + 1.0)) < 1e-20) break;
-    power *= z;
+    sum += py / (static_cast<double>(j) * j);
+    magnitude *= q;
+    if (2 * magnitude / ((j + 1.0) * (j + 1.0)) < 1e-20) break;
+    const double nx = (px * c - py * sn) * q;
+    py = (px * sn + py * c) * q;
+    px = nx;
   }
   return sum;
 }
@@ -83,9 +84,12 @@ double from_series(double q, double alpha) {
 
 double imaginary_dilogarithm(double q, double alpha) {
   if (!(q > 0)) return 0;
-  // The angle into (-pi, pi]: the function has period 2 pi in alpha.
-  double a = std::remainder(alpha, 2 * kPi);
-  if (a <= -kPi) a += 2 * kPi;
+  // The angle into (-pi, pi]: the function has period 2 pi in alpha (callers pass a few pi at
+  // most; std::remainder for the rest).
+  double a = alpha;
+  if (!(std::fabs(a) <= 4 * kPi)) a = std::remainder(a, 2 * kPi);
+  while (a > kPi) a -= 2 * kPi;
+  while (a <= -kPi) a += 2 * kPi;
   if (q <= 0.25) return from_series(q, a);
   return from_logarithm(std::log(std::min(q, 1.0)), a);
 }

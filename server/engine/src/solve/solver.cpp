@@ -1438,7 +1438,8 @@ absl::StatusOr<SolveResult> Solver::run() {
   SolveResult current;
   for (int round = 0;; ++round) {
     iterate_bounds(kRoundTolerance);
-    if (residual_scheme()) apply_residual_scheme(kRoundResidualGrid);
+    // With the budget spent this round is the last: the final pass below replaces this one.
+    if (residual_scheme() && !spent_budget()) apply_residual_scheme(kRoundResidualGrid);
     current = results();
     current.stats.refinement_rounds = round;
     double widest = 0, worst_relative = 0;
