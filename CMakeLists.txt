@@ -18,6 +18,7 @@ target_compile_options(luxbound_flags INTERFACE -Wall -Wextra -Wpedantic -Wshado
                                                 -ffp-contract=off -fno-fast-math)
 
 include(cmake/sanitizers.cmake)
+include(cmake/build_speed.cmake)
 
 find_package(absl CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

@@ -72,33 +72,42 @@ load: build
 # -O1 keeps assertions on; line tables are enough for the sanitizers' stack traces.
 FUZZ_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 60
-# WITH_SERVICE=0 leaves the gRPC service out of this tree (its test and fuzz target, and the
-# service and render libraries they need): what CI does, to keep within its time.
+# The whole tree and every test of it (what CI runs; the list of what is left out is below).
+# WITH_SERVICE=0 leaves the gRPC service, the render library and everything above them out
+# (the engine, API model and photometry tests only): a quicker check by hand.
 WITH_SERVICE ?= 1
+# Extra CMake flags for this tree (CI: -DLUXBOUND_TOOLS=OFF).
+FUZZ_CMAKE_FLAGS ?=
 ifeq ($(WITH_SERVICE),1)
 FUZZ_TARGETS := scene_json_fuzzer obj_import_fuzzer ff_request_fuzzer photometry_fuzzer service_request_fuzzer
-SANITIZE_TARGET := sanitize-tests
+SANITIZE_TARGET := all
 SANITIZE_LEFT_OUT :=
+SANITIZE_LABELS_LEFT_OUT :=
 else
 FUZZ_TARGETS := scene_json_fuzzer obj_import_fuzzer ff_request_fuzzer photometry_fuzzer
 SANITIZE_TARGET := sanitize-tests-core
 SANITIZE_LEFT_OUT := |fuzz_replay_service_request_fuzzer
+SANITIZE_LABELS_LEFT_OUT := -LE 'service|postgresql'
 endif
 # The bound-validity sweep under the sanitizers (the gcc tree runs LUXBOUND_SWEEP_PAIRS).
 SANITIZE_SWEEP_PAIRS ?= 10000
-# Left out under the sanitizers: the reference cubature of one test (test code) takes 0.6 s in
-# the gcc tree and about 9 minutes here; the engine's form factor is in the other tests of its
-# file. The solver's tests for the residual scheme (their /residual instances) take 10-20 times
-# their gcc time here (the Cornell one over 5 minutes); residual_scheme_test runs that scheme
-# under the sanitizers instead. The cluster linking's thread-count test (a minute here) repeats
-# what its other tests run. The PostgreSQL tests (label postgresql) run real servers, which
-# this tree does not build.
+# Left out under the sanitizers (fuzz/README.md): the reference cubature of one test (test
+# code) takes 0.6 s in the gcc tree and about 9 minutes here; the engine's form factor is in
+# the other tests of its file. The solver's tests for the residual scheme (their /residual
+# instances) take 10-20 times their gcc time here (the Cornell one over 5 minutes);
+# residual_scheme_test runs that scheme under the sanitizers instead. The cluster linking's
+# thread-count test (a minute here) repeats what its other tests run.
 SANITIZE_EXCLUDE := _NOT_BUILT|PointFormFactor.MatchesCubatureAtRandomConfigurations|/residual|ClusterLinking.ResultsDoNotDependOnTheThreadCount$(SANITIZE_LEFT_OUT)
+# The sanitized service and end-to-end tests spend a third of their time waiting on servers
+# and processes, so 3 at a time on 2 cores keep both busy (fuzz/README.md, "Time").
+SANITIZE_JOBS ?= 3
+# Leaks in third-party libraries, each with its reason (fuzz/lsan.supp).
+SANITIZE_ENV := LSAN_OPTIONS=suppressions=$(CURDIR)/fuzz/lsan.supp:print_suppressions=0
 
 fuzz-configure: deps
 	cmake -S . -B $(FUZZ_DIR) -G Ninja -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 \
 	  -DLUXBOUND_FUZZ=ON -DLUXBOUND_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only"
+	  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" $(FUZZ_CMAKE_FLAGS)
 
 # Runs each fuzz target for FUZZ_SECONDS (the corpus grows in $(FUZZ_DIR)/fuzz-corpus).
 fuzz: fuzz-configure
@@ -107,8 +116,8 @@ fuzz: fuzz-configure
 
 sanitize: fuzz-configure
 	cmake --build $(FUZZ_DIR) -j $(JOBS) --target $(SANITIZE_TARGET)
-	cd $(FUZZ_DIR) && LUXBOUND_SWEEP_PAIRS=$(SANITIZE_SWEEP_PAIRS) \
-	  ctest --output-on-failure -j $(JOBS) -E '$(SANITIZE_EXCLUDE)' -LE postgresql
+	cd $(FUZZ_DIR) && LUXBOUND_SWEEP_PAIRS=$(SANITIZE_SWEEP_PAIRS) $(SANITIZE_ENV) \
+	  ctest --output-on-failure -j $(SANITIZE_JOBS) -E '$(SANITIZE_EXCLUDE)' $(SANITIZE_LABELS_LEFT_OUT)
 
 clean:
 	rm -rf $(BUILD_DIR) $(BENCH_DIR) $(FUZZ_DIR)

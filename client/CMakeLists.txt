@@ -5,6 +5,9 @@ add_library(luxbound_obj_import STATIC obj_import.cpp obj_text_check.cpp)
 target_link_libraries(luxbound_obj_import
   PUBLIC luxbound_api luxbound_engine luxbound_proto absl::status absl::statusor
   PRIVATE tinyobjloader::tinyobjloader_double absl::strings luxbound_flags)
+if(LUXBOUND_FUZZ)  # obj_import_fuzzer's code (cmake/sanitizers.cmake)
+  target_compile_options(luxbound_obj_import PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 
 # The luxbound command line: `luxbound solve` runs the engine in-process.
 find_package(CLI11 CONFIG REQUIRED)
@@ -25,6 +28,7 @@ target_link_libraries(luxbound_cli
   PUBLIC luxbound_api luxbound_obj_import luxbound_engine luxbound_proto absl::status
          absl::strings absl::str_format
   PRIVATE CLI11::CLI11 luxbound_flags)
+luxbound_unity_build(luxbound_cli)
 
 # The service commands (submit, watch, result, cancel, delete, list, health): gRPC clients of
 # luxbound-server.
@@ -44,6 +48,7 @@ target_link_libraries(luxbound_service_cli
   PUBLIC luxbound_cli luxbound_service_proto luxbound_health_proto gRPC::grpc++ absl::status
          absl::strings absl::str_format absl::time
   PRIVATE CLI11::CLI11 luxbound_flags)
+luxbound_unity_build(luxbound_service_cli)
 
 add_executable(luxbound luxbound_main.cpp)
 target_link_libraries(luxbound PRIVATE luxbound_service_cli luxbound_cli CLI11::CLI11

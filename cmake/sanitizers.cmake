@@ -11,8 +11,17 @@ if(LUXBOUND_FUZZ)
     message(FATAL_ERROR "LUXBOUND_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
   endif()
   set(LUXBOUND_SANITIZE ON)
-  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
+
+# luxbound_fuzz_coverage(): in a LUXBOUND_FUZZ tree, the code of the calling directory (and
+# the directories it adds after) is instrumented for libFuzzer's coverage: the code the fuzz
+# targets reach (proto/, server/, fuzz/; the OBJ import of client/ per target). The tests and
+# the command line are not fuzzed, and compile about 15% faster without it.
+macro(luxbound_fuzz_coverage)
+  if(LUXBOUND_FUZZ)
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
+endmacro()
 
 if(LUXBOUND_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all

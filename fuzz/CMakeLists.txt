@@ -1,24 +1,28 @@
-# libFuzzer targets (fuzz/README.md). Every target is built twice:
+# libFuzzer targets (fuzz/README.md). Every target's code is compiled once (<name>_code) and
+# linked twice:
 # - <name>_replay, in every tree: the target's code with replay_main.cpp, run by ctest on its
 #   seed corpus (fuzz/corpus/<name>) and the inputs of every crash found (tests/fuzz/<name>);
 # - <name>, with LUXBOUND_FUZZ only: the libFuzzer binary that `make fuzz` runs.
 # SOURCES: more sources to compile in; LIBS: the libraries to link.
+luxbound_fuzz_coverage()
 function(luxbound_fuzz_target name src)
   cmake_parse_arguments(PARSE_ARGV 2 ARG "" "" "SOURCES;LIBS")
   set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
   if(EXISTS ${PROJECT_SOURCE_DIR}/tests/fuzz/${name})
     list(APPEND inputs ${PROJECT_SOURCE_DIR}/tests/fuzz/${name})
   endif()
-  add_executable(${name}_replay ${src} ${ARG_SOURCES} replay_main.cpp)
-  target_link_libraries(${name}_replay PRIVATE ${ARG_LIBS} luxbound_flags)
-  target_include_directories(${name}_replay PRIVATE ${PROJECT_SOURCE_DIR}
-                                                    ${PROJECT_SOURCE_DIR}/tests)
+  # The target's code, compiled once for both binaries (they differ only in how they link).
+  add_library(${name}_code OBJECT ${src} ${ARG_SOURCES})
+  target_link_libraries(${name}_code PUBLIC ${ARG_LIBS} PRIVATE luxbound_flags)
+  target_include_directories(${name}_code PRIVATE ${PROJECT_SOURCE_DIR}
+                                                  ${PROJECT_SOURCE_DIR}/tests)
+  add_executable(${name}_replay replay_main.cpp)
+  target_link_libraries(${name}_replay PRIVATE ${name}_code luxbound_flags)
   add_test(NAME fuzz_replay_${name} COMMAND ${name}_replay ${inputs})
   set_tests_properties(fuzz_replay_${name} PROPERTIES LABELS fuzz)
   if(LUXBOUND_FUZZ)
-    add_executable(${name} ${src} ${ARG_SOURCES})
-    target_link_libraries(${name} PRIVATE ${ARG_LIBS} luxbound_flags)
-    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+    add_executable(${name} $<TARGET_OBJECTS:${name}_code>)
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS})
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   endif()
 endfunction()

@@ -1,6 +1,7 @@
 # The API schema (luxbound.v1) as generated C++. Generated code gets protobuf's own flags,
 # not luxbound_flags, and its headers are a SYSTEM include so that they raise no warnings in
 # code that includes them.
+luxbound_fuzz_coverage()
 find_package(Protobuf REQUIRED)
 
 add_library(luxbound_proto STATIC luxbound/v1/scene.proto luxbound/v1/solution.proto)

@@ -1,3 +1,4 @@
+luxbound_fuzz_coverage()
 add_subdirectory(photometry)
 add_subdirectory(engine)
 add_subdirectory(api)

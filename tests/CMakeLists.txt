@@ -7,6 +7,7 @@ function(luxbound_test name src)
   target_link_libraries(${name} PRIVATE luxbound_engine luxbound_flags GTest::gmock GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/server/engine
                                              ${PROJECT_SOURCE_DIR}/tests)
+  luxbound_test_pch(${name} gtest)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -65,6 +66,7 @@ add_executable(cornell_reference_test engine/solve/cornell_reference_test.cpp)
 target_link_libraries(cornell_reference_test PRIVATE luxbound_api luxbound_engine
                                                      luxbound_flags GTest::gtest_main)
 target_include_directories(cornell_reference_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+luxbound_test_pch(cornell_reference_test proto_gtest)
 target_compile_definitions(cornell_reference_test
                            PRIVATE LUXBOUND_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 gtest_discover_tests(cornell_reference_test DISCOVERY_TIMEOUT 60)

@@ -32,3 +32,4 @@ target_include_directories(luxbound_api PUBLIC ${PROJECT_SOURCE_DIR}
 target_link_libraries(luxbound_api
   PUBLIC luxbound_engine luxbound_proto absl::status absl::statusor absl::strings
   PRIVATE nlohmann_json::nlohmann_json luxbound_flags)
+luxbound_unity_build(luxbound_api SEPARATE scene_validation.cpp lighting_requirements.cpp)

@@ -36,3 +36,4 @@ target_include_directories(luxbound_render PUBLIC include PRIVATE ${PROJECT_SOUR
 target_link_libraries(luxbound_render
   PUBLIC luxbound_engine absl::status absl::statusor absl::strings
   PRIVATE PkgConfig::OIIO embree absl::str_format luxbound_flags)
+luxbound_unity_build(luxbound_render SEPARATE src/camera_view.cpp)

@@ -56,3 +56,4 @@ target_link_libraries(luxbound_service
          spdlog::spdlog absl::status absl::statusor
          absl::strings absl::str_format absl::time
   PRIVATE luxbound_flags)
+luxbound_unity_build(luxbound_service SEPARATE postgres_job_store.cpp render_map_rpc.cpp)

@@ -7,6 +7,7 @@ function(luxbound_api_test name src)
   # The shared reference scenes (../shared beside the clone, in CI too) and this tree's.
   target_compile_definitions(${name} PRIVATE LUXBOUND_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
                                              LUXBOUND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  luxbound_test_pch(${name} proto_gtest)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -8,6 +8,7 @@ function(luxbound_client_test name src)
   # The shared reference scenes (../shared beside the clone, in CI too) and this tree's.
   target_compile_definitions(${name} PRIVATE LUXBOUND_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
                                              LUXBOUND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  luxbound_test_pch(${name} proto_gtest)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -22,6 +23,7 @@ target_compile_definitions(luxbound_cli_test
                            PRIVATE LUXBOUND_PATH="$<TARGET_FILE:luxbound>"
                                    LUXBOUND_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 add_dependencies(luxbound_cli_test luxbound)
+luxbound_test_pch(luxbound_cli_test proto_gtest)
 gtest_discover_tests(luxbound_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 # OBJ+MTL import: the library on files in a temporary directory, then the binary end to end
@@ -35,6 +37,7 @@ target_compile_definitions(luxbound_import_cli_test
                            PRIVATE LUXBOUND_PATH="$<TARGET_FILE:luxbound>"
                                    LUXBOUND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(luxbound_import_cli_test luxbound)
+luxbound_test_pch(luxbound_import_cli_test proto_gtest)
 gtest_discover_tests(luxbound_import_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 # End-to-end: the service commands (submit, watch, result, cancel, delete, list, health)
@@ -49,6 +52,7 @@ target_compile_definitions(luxbound_service_cli_test
                            PRIVATE LUXBOUND_PATH="$<TARGET_FILE:luxbound>"
                                    LUXBOUND_SERVER_PATH="$<TARGET_FILE:luxbound-server>")
 add_dependencies(luxbound_service_cli_test luxbound luxbound-server)
+luxbound_test_pch(luxbound_service_cli_test proto_gtest)
 gtest_discover_tests(luxbound_service_cli_test DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 120 LABELS service)
 
@@ -62,6 +66,7 @@ target_compile_definitions(luxbound_secure_cli_test
                            PRIVATE LUXBOUND_PATH="$<TARGET_FILE:luxbound>"
                                    LUXBOUND_SERVER_PATH="$<TARGET_FILE:luxbound-server>")
 add_dependencies(luxbound_secure_cli_test luxbound luxbound-server)
+luxbound_test_pch(luxbound_secure_cli_test gtest)
 gtest_discover_tests(luxbound_secure_cli_test DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 180 LABELS service)
 
@@ -74,4 +79,5 @@ target_compile_definitions(luxbound_photometry_cli_test
                            PRIVATE LUXBOUND_PATH="$<TARGET_FILE:luxbound>"
                                    LUXBOUND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(luxbound_photometry_cli_test luxbound)
+luxbound_test_pch(luxbound_photometry_cli_test gtest)
 gtest_discover_tests(luxbound_photometry_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

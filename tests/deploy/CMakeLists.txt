@@ -7,4 +7,5 @@ target_compile_definitions(deploy_manifests_test
                            PRIVATE LUXBOUND_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                    LUXBOUND_SERVER_PATH="$<TARGET_FILE:luxbound-server>")
 add_dependencies(deploy_manifests_test luxbound-server)
+luxbound_test_pch(deploy_manifests_test gtest)
 gtest_discover_tests(deploy_manifests_test DISCOVERY_TIMEOUT 60)

@@ -5,6 +5,7 @@ function(luxbound_photometry_test name src)
                                         GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/server/photometry
                                              ${PROJECT_SOURCE_DIR}/tests)
+  luxbound_test_pch(${name} gtest)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -8,6 +8,7 @@ function(luxbound_render_test name src)
                                         luxbound_flags GTest::gmock GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/server
                                              ${PROJECT_SOURCE_DIR}/tests)
+  luxbound_test_pch(${name} gtest)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -5,6 +5,7 @@ function(luxbound_service_test name src)
   target_link_libraries(${name} PRIVATE luxbound_service luxbound_flags GTest::gmock
                                         GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  luxbound_test_pch(${name} grpc_gtest)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS service ${ARGN})
 endfunction()
 
@@ -19,6 +20,7 @@ function(luxbound_postgres_test name src)
   target_link_libraries(${name} PRIVATE luxbound_service luxbound_flags GTest::gmock
                                         GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  luxbound_test_pch(${name} grpc_gtest)
 endfunction()
 luxbound_postgres_test(job_store_test job_store_test.cpp)
 gtest_discover_tests(job_store_test DISCOVERY_TIMEOUT 60 TEST_FILTER "*/sqlite"
@@ -59,13 +61,16 @@ target_compile_definitions(luxbound_server_e2e_test
 add_dependencies(luxbound_server_e2e_test luxbound-server)
 
 # Not a test: measures throughput, submit latency and restart recovery for
-# server/service/README.md (`build/bin/luxbound-service-measure [RUNS]`).
-add_executable(luxbound-service-measure service_measure.cpp)
-target_link_libraries(luxbound-service-measure PRIVATE luxbound_service luxbound_flags)
-target_include_directories(luxbound-service-measure PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_compile_definitions(luxbound-service-measure
-                           PRIVATE LUXBOUND_SERVER_PATH="$<TARGET_FILE:luxbound-server>")
-add_dependencies(luxbound-service-measure luxbound-server)
+# server/service/README.md (`build/bin/luxbound-service-measure [RUNS]`). No test runs it,
+# nor luxbound-fault-run below: CI leaves both out (LUXBOUND_TOOLS=OFF).
+if(LUXBOUND_TOOLS)
+  add_executable(luxbound-service-measure service_measure.cpp)
+  target_link_libraries(luxbound-service-measure PRIVATE luxbound_service luxbound_flags)
+  target_include_directories(luxbound-service-measure PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(luxbound-service-measure
+                             PRIVATE LUXBOUND_SERVER_PATH="$<TARGET_FILE:luxbound-server>")
+  add_dependencies(luxbound-service-measure luxbound-server)
+endif()
 
 # RenderMap: decodes the streamed maps back with OpenImageIO.
 find_package(PkgConfig REQUIRED)
@@ -86,12 +91,14 @@ luxbound_service_test(kill_restart_faults_test kill_restart_faults_test.cpp TIME
 target_compile_definitions(kill_restart_faults_test
                            PRIVATE LUXBOUND_SERVER_PATH="$<TARGET_FILE:luxbound-server>")
 add_dependencies(kill_restart_faults_test luxbound-server)
-add_executable(luxbound-fault-run fault_run.cpp)
-target_link_libraries(luxbound-fault-run PRIVATE luxbound_service luxbound_flags)
-target_include_directories(luxbound-fault-run PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_compile_definitions(luxbound-fault-run
-                           PRIVATE LUXBOUND_SERVER_PATH="$<TARGET_FILE:luxbound-server>")
-add_dependencies(luxbound-fault-run luxbound-server)
+if(LUXBOUND_TOOLS)
+  add_executable(luxbound-fault-run fault_run.cpp)
+  target_link_libraries(luxbound-fault-run PRIVATE luxbound_service luxbound_flags)
+  target_include_directories(luxbound-fault-run PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(luxbound-fault-run
+                             PRIVATE LUXBOUND_SERVER_PATH="$<TARGET_FILE:luxbound-server>")
+  add_dependencies(luxbound-fault-run luxbound-server)
+endif()
 
 # WatchJob on the callback API: in-process (a job held QUEUED, changed by the test) and end to
 # end (hundreds of streams on the real server, its threads read from /proc).
