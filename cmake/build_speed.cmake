@@ -75,3 +75,10 @@ function(luxbound_test_pch target family)
   endif()
   target_precompile_headers(${target} REUSE_FROM ${donor})
 endfunction()
+
+# ccache caches a PCH user only with this sloppiness (ccache's manual, "Precompiled headers";
+# without it every test compile is uncacheable): a ccache launcher gets it here.
+if(LUXBOUND_PCH AND CMAKE_CXX_COMPILER_LAUNCHER MATCHES "(^|/)ccache$")
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env
+      CCACHE_SLOPPINESS=pch_defines,time_macros ${CMAKE_CXX_COMPILER_LAUNCHER})
+endif()

@@ -37,6 +37,9 @@ add_test(NAME replicas_e2e_test COMMAND replicas_e2e_test)
 set_tests_properties(job_store_test.postgresql postgres_job_store_test replicas_e2e_test
                      PROPERTIES LABELS "service;postgresql" TIMEOUT 120
                                 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+# 10 s in the gcc tree, 43 s under the sanitizers, and declared near the end: a high COST
+# makes ctest start it first rather than run it alone at the end of a clean run.
+set_tests_properties(replicas_e2e_test PROPERTIES COST 1000)
 luxbound_service_test(store_integrity_test store_integrity_test.cpp)
 luxbound_service_test(store_write_monitor_test store_write_monitor_test.cpp)
 luxbound_service_test(stream_result_rpc_test stream_result_rpc_test.cpp)
@@ -53,6 +56,10 @@ luxbound_service_test(token_hash_test token_hash_test.cpp)
 luxbound_service_test(bearer_auth_test bearer_auth_test.cpp)
 luxbound_service_test(tenant_quotas_test tenant_quotas_test.cpp)
 luxbound_service_test(server_credentials_test server_credentials_test.cpp)
+# GCC 12 reports a false -Warray-bounds (memcpy in char_traits.h) on std::string(n, c) + a
+# literal in these two when the standard headers come through the PCH: outside a PCH the
+# warning is silenced as a system header's. They compile without it.
+set_target_properties(token_hash_test tenant_tokens_test PROPERTIES DISABLE_PRECOMPILE_HEADERS ON)
 
 # End-to-end: runs the built luxbound-server (each test takes a few seconds).
 luxbound_service_test(luxbound_server_e2e_test luxbound_server_e2e_test.cpp TIMEOUT 120)
