@@ -96,11 +96,15 @@ SANITIZE_SWEEP_PAIRS ?= 10000
 # the other tests of its file. The solver's tests for the residual scheme (their /residual
 # instances) take 10-20 times their gcc time here (the Cornell one over 5 minutes);
 # residual_scheme_test runs that scheme under the sanitizers instead. The cluster linking's
-# thread-count test (a minute here) repeats what its other tests run.
-SANITIZE_EXCLUDE := _NOT_BUILT|PointFormFactor.MatchesCubatureAtRandomConfigurations|/residual|ClusterLinking.ResultsDoNotDependOnTheThreadCount$(SANITIZE_LEFT_OUT)
-# The sanitized service and end-to-end tests spend a third of their time waiting on servers
-# and processes, so 3 at a time on 2 cores keep both busy (fuzz/README.md, "Time").
-SANITIZE_JOBS ?= 3
+# thread-count test (a minute here) repeats what its other tests run. The kill -9 fault run
+# kills the server 0.15-0.90 s apart, which is tuned to the gcc tree's solves: here solves
+# are several times longer, the same job is killed mid-solve more often than the server's
+# crash re-queue limit allows, and it ends FAILED as designed (seen in a CI trial), so the
+# test fails for the tree's speed, not for a fault; the gcc tree runs it.
+SANITIZE_EXCLUDE := _NOT_BUILT|PointFormFactor.MatchesCubatureAtRandomConfigurations|/residual|ClusterLinking.ResultsDoNotDependOnTheThreadCount|KillRestartFaults.NoAcknowledgedJobIsLostDuplicatedOrChanged$(SANITIZE_LEFT_OUT)
+# Tests at a time here: 3 were no faster than 2 on the shared machine (537 s against 513 s)
+# and slowed the timing-bound tests further.
+SANITIZE_JOBS ?= $(JOBS)
 # Leaks in third-party libraries, each with its reason (fuzz/lsan.supp).
 SANITIZE_ENV := LSAN_OPTIONS=suppressions=$(CURDIR)/fuzz/lsan.supp:print_suppressions=0
 
