@@ -89,6 +89,7 @@ struct Collocation {
 // (1/2) |g| H_S R_S J_S (H_S the kernel's Hessian bound along the source over the pair,
 // R_S = max |z - c|): 6c one order up, for a fraction of the exact moment's cost.
 struct SlopePlan {
+  double spread = 0;  // |g| R_S: |g.(z - c)| over the source, for the fallback
   bool taylor = false;
   double error = 0;           // the Taylor remainder bound, lm/m^2
   Vec3 u, v;                  // the source's plane
@@ -103,6 +104,7 @@ SlopePlan plan_slope(const PairExtent& pair, const ConvexPolygon& source, const 
                      double radius, double polar, double carried) {
   SlopePlan plan;
   const double slope = norm(field.g);
+  plan.spread = slope * radius;
   if (!(slope > 0) || !pair.smooth()) return plan;
   plan.error = 0.5 * slope * source_hessian_bound(pair) * radius * polar;
   if (!(plan.error <= kTaylorShare * carried)) return plan;
@@ -141,7 +143,14 @@ Collocation collocation(const Vec3& y, const Vec3& normal, const ConvexPolygon& 
                         const LinearField& radiosity, const SlopePlan& plan, const Vec3& inside) {
   const auto [at, p] = contact_free(y, normal, source, inside);
   Collocation out{p.F, p.abs_error};
-  if (p.singular || !(norm(radiosity.g) > 0)) return out;
+  if (!(norm(radiosity.g) > 0)) return out;
+  // Where the moment is not known, g.M is left out of the value and counts as its error,
+  // |g.M| <= |g| R_S F (the first-order bound of 6c).
+  const double unknown = plan.spread * (p.F + p.abs_error);
+  if (p.singular) {
+    out.slope_error = unknown;
+    return out;
+  }
   if (plan.taylor) {
     const double ku = kernel_source_derivative(at, normal, radiosity.c, source.normal, plan.u);
     const double kv = kernel_source_derivative(at, normal, radiosity.c, source.normal, plan.v);
@@ -151,7 +160,10 @@ Collocation collocation(const Vec3& y, const Vec3& normal, const ConvexPolygon& 
     return out;
   }
   const PointMoment m = point_moment(at, normal, source, radiosity.c);
-  if (m.singular) return out;
+  if (m.singular) {
+    out.slope_error = unknown;
+    return out;
+  }
   out.slope_part = dot(radiosity.g, m.moment);
   out.slope_error = norm(radiosity.g) * m.abs_error;
   return out;
