@@ -67,17 +67,23 @@ target_compile_definitions(luxbound_server_e2e_test
                            PRIVATE LUXBOUND_SERVER_PATH="$<TARGET_FILE:luxbound-server>")
 add_dependencies(luxbound_server_e2e_test luxbound-server)
 
+# A measuring program against the real server binary (no test runs these: CI leaves them out,
+# LUXBOUND_TOOLS=OFF).
+function(luxbound_service_tool name src)
+  if(NOT LUXBOUND_TOOLS)
+    return()
+  endif()
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE luxbound_service luxbound_flags)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE LUXBOUND_SERVER_PATH="$<TARGET_FILE:luxbound-server>")
+  add_dependencies(${name} luxbound-server)
+endfunction()
+
 # Not a test: measures throughput, submit latency and restart recovery for
 # server/service/README.md (`build/bin/luxbound-service-measure [RUNS]`). No test runs it,
 # nor luxbound-fault-run below: CI leaves both out (LUXBOUND_TOOLS=OFF).
-if(LUXBOUND_TOOLS)
-  add_executable(luxbound-service-measure service_measure.cpp)
-  target_link_libraries(luxbound-service-measure PRIVATE luxbound_service luxbound_flags)
-  target_include_directories(luxbound-service-measure PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_compile_definitions(luxbound-service-measure
-                             PRIVATE LUXBOUND_SERVER_PATH="$<TARGET_FILE:luxbound-server>")
-  add_dependencies(luxbound-service-measure luxbound-server)
-endif()
+luxbound_service_tool(luxbound-service-measure service_measure.cpp)
 
 # RenderMap: decodes the streamed maps back with OpenImageIO.
 find_package(PkgConfig REQUIRED)
@@ -98,14 +104,7 @@ luxbound_service_test(kill_restart_faults_test kill_restart_faults_test.cpp TIME
 target_compile_definitions(kill_restart_faults_test
                            PRIVATE LUXBOUND_SERVER_PATH="$<TARGET_FILE:luxbound-server>")
 add_dependencies(kill_restart_faults_test luxbound-server)
-if(LUXBOUND_TOOLS)
-  add_executable(luxbound-fault-run fault_run.cpp)
-  target_link_libraries(luxbound-fault-run PRIVATE luxbound_service luxbound_flags)
-  target_include_directories(luxbound-fault-run PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_compile_definitions(luxbound-fault-run
-                             PRIVATE LUXBOUND_SERVER_PATH="$<TARGET_FILE:luxbound-server>")
-  add_dependencies(luxbound-fault-run luxbound-server)
-endif()
+luxbound_service_tool(luxbound-fault-run fault_run.cpp)
 
 # WatchJob on the callback API: in-process (a job held QUEUED, changed by the test) and end to
 # end (hundreds of streams on the real server, its threads read from /proc).
