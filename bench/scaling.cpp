@@ -41,19 +41,25 @@ struct Row {
   int cells = 0;
   bool hierarchy = true;
   bool clusters = false;  // SolveOptions::cluster_linking
+  double share = 0;       // SolveOptions::cluster_initial_share, with clusters
   int64_t polygons = 0, grid_points = 0;
   double first_answer_s = 0, total_s = 0, worst = 0, median = 0;
+  int64_t first_links = 0;  // links when the first answer came
   int64_t links = 0, shaft_tests = 0, peak_bytes = 0;
   std::string stop;
   std::vector<std::pair<double, double>> series;  // (seconds, worst relative width) per round
 };
 
 // One solve, in this process: what the row needs.
-Row measure(int cells, bool hierarchy, bool clusters, double max_seconds, int threads) {
+int max_link_candidates = SolveOptions{}.max_link_candidates;  // every mode
+
+Row measure(int cells, bool hierarchy, bool clusters, double share, double max_seconds,
+            int threads) {
   Row row;
   row.cells = cells;
   row.hierarchy = hierarchy;
   row.clusters = clusters;
+  row.share = share;
   const v1::Scene proto = bench::furnished_office(cells);
   auto scene = api::to_engine_scene(proto);
   if (!scene.ok()) {
@@ -68,10 +74,15 @@ Row measure(int cells, bool hierarchy, bool clusters, double max_seconds, int th
   options.threads = threads;
   options.test_every_occluder = !hierarchy;
   options.cluster_linking = clusters;
+  if (clusters) options.cluster_initial_share = share;
+  options.max_link_candidates = max_link_candidates;
   const auto start = Clock::now();
   options.on_progress = [&](const Progress& p) {
     const double t = std::chrono::duration<double>(Clock::now() - start).count();
-    if (row.first_answer_s == 0) row.first_answer_s = t;
+    if (row.first_answer_s == 0) {
+      row.first_answer_s = t;
+      row.first_links = p.links;
+    }
     row.series.push_back({t, p.worst_relative_width});
   };
   auto result = solve(*scene, targets, options);
@@ -99,18 +110,19 @@ Row measure(int cells, bool hierarchy, bool clusters, double max_seconds, int th
 }
 
 // measure() in a child process (its own peak memory), the row back through a pipe.
-Row measure_in_child(int cells, bool hierarchy, bool clusters, double max_seconds, int threads) {
+Row measure_in_child(int cells, bool hierarchy, bool clusters, double share, double max_seconds,
+                     int threads) {
   int fd[2];
   if (pipe(fd) != 0) std::exit(1);
   const pid_t pid = fork();
   if (pid == 0) {
     close(fd[0]);
-    const Row r = measure(cells, hierarchy, clusters, max_seconds, threads);
+    const Row r = measure(cells, hierarchy, clusters, share, max_seconds, threads);
     std::ostringstream out;
     out.precision(17);
     out << r.polygons << ' ' << r.grid_points << ' ' << r.first_answer_s << ' ' << r.total_s << ' '
         << r.worst << ' ' << r.median << ' ' << r.links << ' ' << r.shaft_tests << ' '
-        << r.peak_bytes << ' ' << r.series.size();
+        << r.peak_bytes << ' ' << r.first_links << ' ' << r.series.size();
     for (const auto& [t, w] : r.series) out << ' ' << t << ' ' << w;
     out << ' ' << r.stop << '\n';
     const std::string s = out.str();
@@ -128,9 +140,10 @@ Row measure_in_child(int cells, bool hierarchy, bool clusters, double max_second
   r.cells = cells;
   r.hierarchy = hierarchy;
   r.clusters = clusters;
+  r.share = share;
   std::istringstream in(text);
   in >> r.polygons >> r.grid_points >> r.first_answer_s >> r.total_s >> r.worst >> r.median >>
-      r.links >> r.shaft_tests >> r.peak_bytes;
+      r.links >> r.shaft_tests >> r.peak_bytes >> r.first_links;
   size_t rounds = 0;
   in >> rounds;
   for (size_t k = 0; k < rounds && in; ++k) {
@@ -143,14 +156,18 @@ Row measure_in_child(int cells, bool hierarchy, bool clusters, double max_second
   return r;
 }
 
-const char* mode_name(const Row& r) {
-  return r.clusters ? "BVH + clusters" : r.hierarchy ? "BVH" : "every one";
+std::string mode_name(const Row& r) {
+  if (!r.clusters) return r.hierarchy ? "BVH" : "every one";
+  char name[64];
+  std::snprintf(name, sizeof name, "BVH + clusters (share %g)", r.share);
+  return name;
 }
 
-std::vector<int> parse_sizes(const std::string& s) {
-  std::vector<int> out;
+template <typename T>
+std::vector<T> parse_list(const std::string& s) {
+  std::vector<T> out;
   std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');) out.push_back(std::atoi(item.c_str()));
+  for (std::string item; std::getline(in, item, ',');) out.push_back(std::atof(item.c_str()));
   return out;
 }
 
@@ -158,7 +175,8 @@ int run(int argc, char** argv) {
   std::vector<int> sizes{1, 2, 4, 6};
   double max_seconds = 60;
   int threads = 2, compare_up_to = 0;
-  bool with_clusters = false;
+  bool with_clusters = false, without_clusters = true;
+  std::vector<double> shares{SolveOptions{}.cluster_initial_share};
   std::string out_dir = "bench/results";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -170,7 +188,7 @@ int run(int argc, char** argv) {
       return argv[++i];
     };
     if (a == "--sizes") {
-      sizes = parse_sizes(next());
+      sizes = parse_list<int>(next());
     } else if (a == "--max-seconds") {
       max_seconds = std::atof(next().c_str());
     } else if (a == "--threads") {
@@ -179,6 +197,13 @@ int run(int argc, char** argv) {
       compare_up_to = std::atoi(next().c_str());
     } else if (a == "--clusters") {
       with_clusters = true;
+    } else if (a == "--only-clusters") {
+      with_clusters = true;
+      without_clusters = false;
+    } else if (a == "--max-link-candidates") {
+      max_link_candidates = std::atoi(next().c_str());
+    } else if (a == "--cluster-shares") {
+      shares = parse_list<double>(next());
     } else if (a == "--out") {
       out_dir = next();
     } else if (a == "--write-scene") {
@@ -189,37 +214,40 @@ int run(int argc, char** argv) {
       return out ? 0 : 1;
     } else {
       std::cerr << "usage: luxbound-bench-scaling [--sizes K,K,...] [--max-seconds S] "
-                   "[--threads N] [--compare-up-to K] [--clusters] [--out DIR] "
+                   "[--threads N] [--compare-up-to K] [--clusters | --only-clusters] "
+                   "[--cluster-shares S,S,...] [--max-link-candidates N] [--out DIR] "
                    "[--write-scene K FILE]\n";
       return 2;
     }
   }
   std::vector<Row> rows;
   for (int k : sizes) {
-    // Modes alternate per size: the BVH, with --clusters the BVH and cluster linking, and up to
-    // --compare-up-to every occluder.
-    for (int mode = 0; mode < 3; ++mode) {
-      const bool hierarchy = mode != 2, clusters = mode == 1;
-      if (clusters && !with_clusters) continue;
-      if (!hierarchy && k > compare_up_to) continue;
-      const Row r = measure_in_child(k, hierarchy, clusters, max_seconds, threads);
+    // Modes alternate per size: the BVH, with --clusters the BVH and cluster linking at each
+    // initial share, and up to --compare-up-to every occluder.
+    auto one = [&](bool hierarchy, bool clusters, double share) {
+      const Row r = measure_in_child(k, hierarchy, clusters, share, max_seconds, threads);
       std::fprintf(stderr, "%dx%d %s: %lld polygons, first answer %.2f s, worst %.1f%%, %s\n", k, k,
-                   mode_name(r), static_cast<long long>(r.polygons), r.first_answer_s,
+                   mode_name(r).c_str(), static_cast<long long>(r.polygons), r.first_answer_s,
                    100 * r.worst, r.stop.c_str());
       rows.push_back(r);
-    }
+    };
+    if (without_clusters) one(true, false, 0);
+    if (with_clusters)
+      for (double share : shares) one(true, true, share);
+    if (without_clusters && k <= compare_up_to) one(false, false, 0);
   }
   std::ostringstream md;
-  md << "| cells | polygons | grid points | occluders | first answer s | end s | worst | median "
-        "| links | shaft tests | peak MiB | stop |\n|---:|---:|---:|---|---:|---:|---:|---:|---:"
-        "|---:|---:|---|\n";
+  md << "| cells | polygons | grid points | occluders | first answer s | links then | end s | "
+        "worst | median | links | shaft tests | peak MiB | stop |\n|---:|---:|---:|---|---:|---:|"
+        "---:|---:|---:|---:|---:|---:|---|\n";
   char line[512];
   for (const Row& r : rows) {
     std::snprintf(line, sizeof line,
-                  "| %dx%d | %lld | %lld | %s | %.2f | %.1f | %.1f%% | %.1f%% | %lld | %lld | %lld "
-                  "| %s |\n",
+                  "| %dx%d | %lld | %lld | %s | %.2f | %lld | %.1f | %.1f%% | %.1f%% | %lld | %lld "
+                  "| %lld | %s |\n",
                   r.cells, r.cells, static_cast<long long>(r.polygons),
-                  static_cast<long long>(r.grid_points), mode_name(r), r.first_answer_s, r.total_s,
+                  static_cast<long long>(r.grid_points), mode_name(r).c_str(), r.first_answer_s,
+                  static_cast<long long>(r.first_links), r.total_s,
                   100 * r.worst, 100 * r.median, static_cast<long long>(r.links),
                   static_cast<long long>(r.shaft_tests), static_cast<long long>(r.peak_bytes >> 20),
                   r.stop.c_str());

@@ -11,6 +11,7 @@
 #include "luxbound/solve.h"
 #include "support/polygons.h"
 #include "support/scheme_names.h"
+#include "support/shadowed_irradiance.h"
 
 namespace luxbound {
 namespace {
@@ -285,36 +286,9 @@ TEST_P(Solver, ResultsDoNotDependOnTheThreadCount) {
   }
 }
 
-// Exact direct illuminance behind an occluder: M (F(emitter) - F(emitter ∩ shadow)), the
-// shadow being the occluder's central projection from the point onto the emitter's plane.
 double shadowed(const Vec3& p, const ConvexPolygon& emitter, const std::vector<Vec3>& occluder,
                 double m) {
-  std::vector<Vec3> proj;
-  const double ze = emitter.vertices[0].z;
-  for (const Vec3& v : occluder) proj.push_back(p + (v - p) * ((ze - p.z) / (v.z - p.z)));
-  // Clip the emitter by the projected polygon's edges: inside is to the left of each edge seen
-  // from the side around which the projection winds counter-clockwise.
-  const Vec3 winding = newell_normal(proj);
-  std::vector<Vec3> clip = emitter.vertices;
-  for (size_t i = 0; i < proj.size() && !clip.empty(); ++i) {
-    const Vec3 a = proj[i], b = proj[(i + 1) % proj.size()];
-    const Vec3 inward = cross(winding, b - a);
-    std::vector<Vec3> next;
-    for (size_t k = 0; k < clip.size(); ++k) {
-      const Vec3 u = clip[k], w = clip[(k + 1) % clip.size()];
-      const double hu = dot(inward, u - a), hw = dot(inward, w - a);
-      if (hu >= 0) next.push_back(u);
-      if ((hu >= 0) != (hw >= 0)) next.push_back(u + (w - u) * (hu / (hu - hw)));
-    }
-    clip = next;
-  }
-  const double full = point_form_factor(p, {0, 0, 1}, emitter, Derivatives::kNone).F;
-  double hidden = 0;
-  if (clip.size() >= 3) {
-    auto part = make_convex_polygon(clip);
-    if (part.ok()) hidden = point_form_factor(p, {0, 0, 1}, *part, Derivatives::kNone).F;
-  }
-  return m * (full - hidden);
+  return testing::shadowed_irradiance(p, emitter, {occluder}, m);
 }
 
 // A 1 m panel at z = 2 emitting m, a blocker at z = 1 and a black floor of half-width h.
@@ -464,6 +438,14 @@ TEST_P(Solver, RejectsBadTargetsAndUnknownOutputs) {
   scene.surfaces[0].reflectance = 1.2;
   EXPECT_THAT(solve(scene, {}).status().message(),
               ::testing::HasSubstr("surfaces[0].reflectance: 1.2 is outside [0, 1)"));
+  scene.surfaces[0].reflectance = 0;
+  scene.points = {{"tilted", {0.5, 0.5, 0}, {0.3, 0, 0.95}}};
+  EXPECT_THAT(solve(scene, {}).status().message(),
+              ::testing::HasSubstr("points[0].normal: not a unit vector"));
+  scene.points = {};
+  scene.grids = {{"g", {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 2, 2, {0, 0, 2}}};
+  EXPECT_THAT(solve(scene, {}).status().message(),
+              ::testing::HasSubstr("grids[0].normal: not a unit vector (length 2)"));
 }
 
 TEST_P(Solver, CancelledBeforeTheFirstRound) {

@@ -75,6 +75,15 @@ TEST_P(OccluderBvhTest, GathersEveryPolygonWhoseBoxMeetsTheShaft) {
       }
       EXPECT_EQ(gathered, brute) << "round " << round << " link " << link;
       EXPECT_GT(box_tests, 0);
+      // With a limit: all of them while they are at most that many, else none and false.
+      for (size_t limit : {size_t{0}, brute.size() / 2, brute.size(), brute.size() + 1}) {
+        std::vector<int> capped{-1};
+        int64_t capped_tests = 0;
+        const bool whole = bvh.gather(shaft, capped, capped_tests, limit);
+        EXPECT_EQ(whole, brute.size() <= limit) << "round " << round << " limit " << limit;
+        EXPECT_EQ(capped, whole ? brute : std::vector<int>{}) << "round " << round;
+        EXPECT_LE(capped_tests, box_tests);
+      }
     }
   }
 }

@@ -71,6 +71,9 @@ struct SolveStats {
   // With SolveOptions::cluster_linking: the links (counted in `links`) that still join a
   // receiver to a whole cluster, and how many were opened by refinement.
   int64_t cluster_links = 0, cluster_links_opened = 0;
+  // Links made with their visibility deferred (SolveOptions::max_link_candidates), and how
+  // many of those are still in the hierarchy unresolved.
+  int64_t links_deferred = 0, links_deferred_left = 0;
   double seconds_total = 0, seconds_refine = 0, seconds_iterate = 0;
   // The process's peak resident memory when the solve ended (Linux VmHWM; 0 where unknown).
   // It covers the whole process, so in a server it includes other jobs.
@@ -114,6 +117,17 @@ struct SolveOptions {
   // gathers [0, its bound] times its members' radiosity ceiling, and refinement opens it where
   // it matters. Off by default; turns the residual scheme off (it does not see such links).
   bool cluster_linking = false;
+  // With cluster_linking: the form factor each receiver may leave in cluster links at first
+  // (their bounds' sum), and the share of an opened cluster link's bound its walk may leave.
+  double cluster_initial_share = 0.02;
+  double cluster_opened_share = 0.25;
+  // A link whose shaft may meet more than this many occluders (boxes the occluder hierarchy
+  // cannot separate from it) is not resolved when made: its range is [0, the unoccluded upper
+  // bound] until refinement splits it and its children gather their own, fewer, occluders
+  // (a link to a whole floor or ceiling through a furnished room would otherwise test every
+  // piece of furniture; 16 measured best of 8 to 128 on bench/scaling.cpp's offices). A link
+  // that cannot be split is always resolved; negative: every link is resolved when made.
+  int max_link_candidates = 16;
 };
 
 // The relative width (width / upper) a range must meet when the targets give neither width.

@@ -14,11 +14,17 @@ struct Link {
   int source = -1;    // element index
   double f_min = 0, f_max = 0, f_est = 0;
   std::vector<int> candidates;  // occluder elements that may block it
+  // Too many occluders may block it to resolve now (SolveOptions::max_link_candidates): its
+  // range is [0, the unoccluded upper bound], `candidates` is empty, and the links that
+  // refinement makes below it gather their own.
+  bool visibility_deferred = false;
   // The unoccluded bounds with their linear part (method kLinear, where F is concave), kept to
   // bound F on each element below the receiver; null otherwise. Occlusion only lowers F, so
   // their upper side holds for an occluded link too; their lower side only when unoccluded.
   std::unique_ptr<const FormFactorBounds> linear;
   bool linear_lower = false;
+
+  bool may_be_occluded() const { return visibility_deferred || !candidates.empty(); }
 
   static Link between(int receiver, int source) {
     Link l;

@@ -352,7 +352,7 @@ bool ResidualScheme::estimate() {
     const int leaf = leaves_[k];
     const ConvexPolygon& r = el_[leaf].poly;
     for_each_link(leaf, [&](const Link& l) {
-      if (!l.candidates.empty()) return;
+      if (l.may_be_occluded()) return;
       const ConvexPolygon& s = el_[l.source].poly;
       VertexTransfer t;
       for (size_t v = 0; v < r.vertices.size(); ++v) {
@@ -377,7 +377,7 @@ bool ResidualScheme::estimate() {
       size_t next_transfer = 0;
       for_each_link(leaf, [&](const Link& l) {
         const LinearField& b = b_[l.source];
-        if (!l.candidates.empty()) {  // occluded: the link's estimate, no slope
+        if (l.may_be_occluded()) {  // occluded: the link's estimate, no slope
           for (size_t v = 0; v < nv; ++v) value[v] += b.b * l.f_est;
           return;
         }
@@ -490,7 +490,7 @@ void ResidualScheme::residual_of_leaf(size_t k) {
     magnitude += (std::fabs(b) + spread) * l.f_max;
     // An occluded link by its range [f_min, f_max] (an ErrorItem once c is chosen), with the
     // first-order moment bound of 6c per unit of F: |g . int K V (z - c)| <= spread F.
-    if (!l.candidates.empty()) {
+    if (l.may_be_occluded()) {
       ranged.push_back({l.source, l.f_min, l.f_max, b, spread});
       for (int c = 0; c < candidates; ++c) ranged_width[c] += l.f_max * std::fabs(b - centre[c]);
       return;
@@ -700,7 +700,7 @@ Range ResidualScheme::point_range(size_t p) const {
     const double b = field.b, per_f = norm(field.g) * radius_[l.source];
     // F is exact from a point where nothing occludes, and so is the slope's part g.M (6c):
     // b F + g.M is a number, not a range.
-    if (!l.candidates.empty() || l.f_max - l.f_min > 1e-9 * l.f_max) {
+    if (l.may_be_occluded() || l.f_max - l.f_min > 1e-9 * l.f_max) {
       r.estimate += b * l.f_est;
       items.push_back({l.source, l.f_min, l.f_max, b + per_f, b - per_f});
       continue;

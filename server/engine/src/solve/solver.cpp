@@ -66,10 +66,6 @@ constexpr int64_t kMaxReservedLinks = int64_t{1} << 25;
 // Links are computed in batches of about this many (initial links, and each round's new
 // links), with cancel (and, while linking, budget) checks between them.
 constexpr size_t kLinkBatch = 1024;
-// With cluster linking, the form factor each receiver may leave in cluster links at first
-// (their bounds' sum), and the share of a cluster link's bound its opening may leave.
-constexpr double kInitialClusterShare = 0.02;
-constexpr double kOpenedClusterShare = 0.25;
 // Cluster walks per batch of initial links, so that cancel and budget checks stay frequent.
 constexpr int kMaxWalksPerBatch = 64;
 
@@ -144,8 +140,12 @@ class Solver {
       std::tie(lo[m], hi[m]) = radiosity_of_root(cluster_root_[m]);
     clusters_->set_radiosity(lo, hi);
   }
-  // A root link's candidate occluders: the BVH's polygons in boxes its shaft may meet.
-  std::vector<int> initial_candidates(const OccluderBvh& bvh, const Link& l, bool point) const;
+  // A link's candidate occluders from the BVH: its polygons in boxes the link's shaft may meet.
+  // With SolveOptions::max_link_candidates, more of them than that (for a link that could still
+  // be split) marks the link visibility_deferred and returns none.
+  std::vector<int> initial_candidates(const OccluderBvh& bvh, Link& l, bool point) const;
+  // Whether refinement could split `l` (neither side below the minimum size on both sides).
+  bool splittable(const Link& l, bool point) const;
   void compute_link(Link& l, const std::vector<int>& parent_candidates, bool point) const;
   void iterate_bounds(double tolerance);
   // The residual scheme's ranges (MATH.md 6) on the current links, intersected with the
@@ -245,7 +245,7 @@ class Solver {
   std::vector<double> missing_share_;    // per element, from closure_ (NaN: not yet)
   SolveStats stats_;
   // Counted from parallel link computations; copied into the stats with the results.
-  mutable std::atomic<int64_t> form_factor_evaluations_{0}, shaft_tests_{0};
+  mutable std::atomic<int64_t> form_factor_evaluations_{0}, shaft_tests_{0}, links_deferred_{0};
   // Resident memory measured at the start of each refinement round, and the table sizes then.
   struct MemoryMark {
     int64_t resident_bytes = 0, elements = 0, links = 0, terms_per_element = 0;
@@ -336,6 +336,12 @@ void Solver::compute_link(Link& l, const std::vector<int>& parent_candidates, bo
       l.f_est = f.F;
       return;
     }
+    if (l.visibility_deferred) {  // anything from hidden to wholly visible
+      l.f_min = 0;
+      l.f_max = f.F + f.abs_error;
+      l.f_est = f.F / 2;
+      return;
+    }
     // From a point, each candidate's shadow on the source is exact (point_occlusion.h).
     std::vector<std::pair<int, const ConvexPolygon*>> occluders;
     for (int o : l.candidates) occluders.push_back({o, &tree_.elements()[o].poly});
@@ -378,7 +384,12 @@ void Solver::compute_link(Link& l, const std::vector<int>& parent_candidates, bo
                        l.f_min, l.f_max);
   if (b.ok() && b->linear_error) {
     l.linear = std::make_unique<const FormFactorBounds>(*b);
-    l.linear_lower = l.candidates.empty();
+    l.linear_lower = !l.may_be_occluded();
+  }
+  if (l.visibility_deferred) {
+    l.f_min = 0;
+    l.f_est /= 2;
+    return;
   }
   if (!l.candidates.empty()) {
     // Possibly partly hidden (MATH.md 3): the upper bound from the maximal emitter, the
@@ -405,14 +416,25 @@ std::span<const Vec3> Solver::receiver_shape(const Link& l, bool point) const {
   return tree_.elements()[l.receiver].poly.vertices;
 }
 
-std::vector<int> Solver::initial_candidates(const OccluderBvh& bvh, const Link& l,
-                                            bool point) const {
+bool Solver::splittable(const Link& l, bool point) const {
+  const auto& el = tree_.elements();
+  const double min_size = options_.min_element_size_m;
+  return el[l.source].poly.diameter >= min_size ||
+         (!point && el[l.receiver].poly.diameter >= min_size);
+}
+
+std::vector<int> Solver::initial_candidates(const OccluderBvh& bvh, Link& l, bool point) const {
   if (options_.test_every_occluder) return bvh.ids();
   std::vector<int> out;
   int64_t box_tests = 0;
-  bvh.gather(ShaftAxes(receiver_shape(l, point), tree_.elements()[l.source].poly.vertices), out,
-             box_tests);
+  const size_t limit = options_.max_link_candidates >= 0 && splittable(l, point)
+                           ? static_cast<size_t>(options_.max_link_candidates)
+                           : SIZE_MAX;
+  l.visibility_deferred = !bvh.gather(
+      ShaftAxes(receiver_shape(l, point), tree_.elements()[l.source].poly.vertices), out,
+      box_tests, limit);
   shaft_tests_.fetch_add(box_tests, std::memory_order_relaxed);
+  if (l.visibility_deferred) links_deferred_.fetch_add(1, std::memory_order_relaxed);
   return out;
 }
 
@@ -459,7 +481,7 @@ bool Solver::open_cluster_links(const std::vector<std::pair<int, bool>>& chosen)
     const ClusterLink c = point ? cluster_point_links_[index] : cluster_links_[index];
     const int top = c.node;
     for (int s : walk_sources(c.receiver, point, std::span<const int>(&top, 1),
-                              kOpenedClusterShare * c.f_max)) {
+                              options_.cluster_opened_share * c.f_max)) {
       if (point || el[c.receiver].root_polygon != el[s].root_polygon) {
         batch.push_back(Link::between(c.receiver, s));
         batch_point.push_back(point);
@@ -553,7 +575,7 @@ absl::Status Solver::link_initial() {
         walked_receiver = static_cast<int>(k);
         const int top = 0;
         walked = walk_sources(receiver_of(k), point, std::span<const int>(&top, 1),
-                              kInitialClusterShare);
+                              options_.cluster_initial_share);
         ++walks;
       }
       return walked;
@@ -885,7 +907,7 @@ double Solver::residual_source_share(const Link& l) const {
       children = std::max(children, residual_error_width_[c]);
     share += l.f_max * std::max(0.0, residual_error_width_[l.source] - children);
   }
-  if (!l.candidates.empty()) {
+  if (l.may_be_occluded()) {
     double radius = 0;
     for (const Vec3& v : s.poly.vertices) radius = std::max(radius, norm(v - s.centre));
     share += residual_slope_[l.source] * l.f_max * radius;
@@ -1051,6 +1073,9 @@ SolveResult Solver::results() const {
   out.stats = stats_;
   out.stats.form_factor_evaluations = form_factor_evaluations_.load();
   out.stats.shaft_tests = shaft_tests_.load();
+  out.stats.links_deferred = links_deferred_.load();
+  for (const auto* table : {&links_, &point_links_})
+    for (const Link& l : *table) out.stats.links_deferred_left += l.visibility_deferred;
   out.stats.elements = static_cast<int64_t>(el.size());
   // Cluster links still listed (opened ones stay in their tables, off every list).
   for (const auto* lists : {&cluster_links_into_, &cluster_links_of_point_})
@@ -1169,7 +1194,10 @@ void Solver::apply_splits(const std::vector<Split>& splits) {
       const Link& parent = sp.point ? point_links_[sp.index] : links_[sp.index];
       Link l = sp.point || !sp.split_receiver ? Link::between(parent.receiver, child)
                                               : Link::between(child, parent.source);
-      compute_link(l, parent.candidates, sp.point);
+      compute_link(l,
+                   parent.visibility_deferred ? initial_candidates(*bvh_, l, sp.point)
+                                              : parent.candidates,
+                   sp.point);
       children[i][k % 4] = std::move(l);
     });
   }
@@ -1518,10 +1546,20 @@ absl::Status validate(const Scene& scene, const Targets& targets) {
       return bad(f + ".exitance_lm_per_m2", absl::StrCat(s.exitance_lm_per_m2, " is not >= 0"));
     if (s.polygons.empty()) return bad(f + ".polygons", "no polygons");
   }
+  // Ranges are computed for unit normals: any other length would scale them silently.
+  auto unit = [](const Vec3& n) { return std::fabs(norm(n) - 1) <= 1e-9; };
+  for (size_t i = 0; i < scene.points.size(); ++i) {
+    if (!unit(scene.points[i].normal))
+      return bad(absl::StrCat("points[", i, "].normal"),
+                 absl::StrCat("not a unit vector (length ", norm(scene.points[i].normal), ")"));
+  }
   for (size_t i = 0; i < scene.grids.size(); ++i) {
     const CalculationGrid& g = scene.grids[i];
     if (g.count_u < 1 || g.count_v < 1)
       return bad(absl::StrCat("grids[", i, "]"), "counts must be >= 1");
+    if (!unit(g.normal))
+      return bad(absl::StrCat("grids[", i, "].normal"),
+                 absl::StrCat("not a unit vector (length ", norm(g.normal), ")"));
   }
   if (!(scene.maintenance_factor > 0 && scene.maintenance_factor <= 1))
     return bad("maintenance_factor", absl::StrCat(scene.maintenance_factor, " is outside (0, 1]"));

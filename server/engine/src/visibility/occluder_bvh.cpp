@@ -138,9 +138,10 @@ std::vector<int> OccluderBvh::ids() const {
   return out;
 }
 
-void OccluderBvh::gather(const ShaftAxes& shaft, std::vector<int>& out, int64_t& box_tests) const {
+bool OccluderBvh::gather(const ShaftAxes& shaft, std::vector<int>& out, int64_t& box_tests,
+                         size_t limit) const {
   out.clear();
-  if (nodes_.empty()) return;
+  if (nodes_.empty()) return true;
   std::vector<int> stack{0};
   while (!stack.empty()) {
     const Node& node = nodes_[stack.back()];
@@ -157,8 +158,13 @@ void OccluderBvh::gather(const ShaftAxes& shaft, std::vector<int>& out, int64_t&
       ++box_tests;
       if (!shaft.separates(boxes_[i])) out.push_back(ids_[i]);
     }
+    if (out.size() > limit) {
+      out.clear();
+      return false;
+    }
   }
   std::sort(out.begin(), out.end());
+  return true;
 }
 
 }  // namespace luxbound

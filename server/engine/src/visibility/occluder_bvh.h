@@ -40,8 +40,10 @@ class OccluderBvh {
   explicit OccluderBvh(const std::vector<std::pair<int, const ConvexPolygon*>>& occluders);
 
   // The ids of the occluders in every leaf box that `shaft` does not separate, ascending, into
-  // `out` (cleared first). Adds the number of box tests to `box_tests`.
-  void gather(const ShaftAxes& shaft, std::vector<int>& out, int64_t& box_tests) const;
+  // `out` (cleared first). Adds the number of box tests to `box_tests`. Stops and returns false
+  // (with `out` cleared) once more than `limit` are found.
+  bool gather(const ShaftAxes& shaft, std::vector<int>& out, int64_t& box_tests,
+              size_t limit = SIZE_MAX) const;
 
   // Every occluder's id, ascending (no culling).
   std::vector<int> ids() const;
