@@ -1,6 +1,7 @@
 #include "bench/furnished_office.h"
 
 #include <array>
+#include <cmath>
 #include <string>
 
 namespace luxbound::bench {
@@ -59,9 +60,39 @@ void add_panel_y(v1::Surface* s, double y0, double x0, double x1, double z0, dou
   add_polygon(s, {{{x0, y0, z0}, {x1, y0, z0}, {x1, y0, z1}, {x0, y0, z1}}});  // faces -y
 }
 
+void add_triangle(v1::Surface* s, const P& a, const P& b, const P& c) {
+  v1::Polygon* poly = s->add_polygons();
+  for (const P& p : {a, b, c}) {
+    v1::Vec3* v = poly->add_vertices();
+    v->set_x(p.x);
+    v->set_y(p.y);
+    v->set_z(p.z);
+  }
+}
+
+// A UV sphere of radius r about c, `around` (even) segments around and around / 2 from pole to
+// pole, as triangles wound counter-clockwise seen from outside.
+void add_sphere(v1::Surface* s, P c, double r, int around) {
+  const double pi = 3.14159265358979323846;
+  const int rings = around / 2;
+  auto at = [&](int ring, int seg) {
+    const double theta = pi * ring / rings, phi = 2 * pi * seg / around;
+    return P{c.x + r * std::sin(theta) * std::cos(phi), c.y + r * std::sin(theta) * std::sin(phi),
+             c.z + r * std::cos(theta)};
+  };
+  for (int ring = 0; ring < rings; ++ring) {
+    for (int seg = 0; seg < around; ++seg) {
+      const P a = at(ring, seg), b = at(ring + 1, seg), d = at(ring + 1, seg + 1),
+              e = at(ring, seg + 1);
+      if (ring > 0) add_triangle(s, a, b, e);
+      if (ring < rings - 1) add_triangle(s, e, b, d);
+    }
+  }
+}
+
 }  // namespace
 
-v1::Scene furnished_office(int k) {
+v1::Scene furnished_office(int k, int mesh_segments) {
   v1::Scene scene;
   scene.set_name("furnished-office-" + std::to_string(k) + "x" + std::to_string(k));
   const double L = k * kCell, H = kHeight;
@@ -75,6 +106,7 @@ v1::Scene furnished_office(int k) {
   v1::Surface* desks = add_surface(scene, "desks", 0.4);
   v1::Surface* chairs = add_surface(scene, "chairs", 0.15);
   v1::Surface* partitions = add_surface(scene, "partitions", 0.3);
+  v1::Surface* plants = mesh_segments >= 3 ? add_surface(scene, "plants", 0.25) : nullptr;
   v1::Surface* panels = add_surface(scene, "panels", 0);
   panels->set_exitance_lm_per_m2(kPanelExitance);
   for (int i = 0; i < k; ++i) {
@@ -89,6 +121,8 @@ v1::Scene furnished_office(int k) {
       add_panel_y(chairs, y + 0.4, x + 1.3, x + 1.75, 0.47, 0.95);
       // A 1.2 m partition along the cell's far side.
       add_panel_y(partitions, y + 2.6, x + 0.6, x + 2.4, 0, 1.2);
+      // A plant's crown between the chair and the partition, clear of the desk.
+      if (plants) add_sphere(plants, {x + 0.35, y + 2.2, 0.35}, 0.3, mesh_segments + mesh_segments % 2);
       // The ceiling panel above the desk, 1 mm below the ceiling, facing down.
       add_polygon(panels, {{{x + 1.2, y + 1.2, H - 1e-3},
                             {x + 1.2, y + 1.8, H - 1e-3},

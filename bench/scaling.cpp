@@ -4,10 +4,14 @@
 // initial linking and the first bound iterations), the work-plane widths when the budget ends,
 // links, shaft tests (box and polygon tests), peak memory and why the solve stopped; with
 // --compare, the same solve with every occluder tested per initial link (no hierarchy) beside
-// it, alternating, for the sizes where that finishes.
+// it, alternating, for the sizes where that finishes; with --clusters, cluster linking beside
+// it at each --cluster-shares (SolveOptions::cluster_initial_share; --only-clusters: no other
+// mode). --mesh-segments adds a meshed ball of S^2 - 2 S triangles to each desk cell.
 //
 //   luxbound-bench-scaling [--sizes 1,2,4,6] [--max-seconds S] [--threads N]
-//                          [--compare-up-to K] [--out DIR] [--write-scene K FILE]
+//                          [--compare-up-to K] [--clusters | --only-clusters]
+//                          [--cluster-shares S,S,...] [--max-link-candidates N]
+//                          [--mesh-segments S] [--out DIR] [--write-scene K FILE]
 //
 // Writes DIR/scaling.md (default bench/results), DIR/scaling.dat and DIR/scaling.gp (the worst
 // work-plane relative width after each round against time) and, with gnuplot on PATH,
@@ -52,6 +56,7 @@ struct Row {
 
 // One solve, in this process: what the row needs.
 int max_link_candidates = SolveOptions{}.max_link_candidates;  // every mode
+int mesh_segments = 0;  // bench::furnished_office's meshed objects
 
 Row measure(int cells, bool hierarchy, bool clusters, double share, double max_seconds,
             int threads) {
@@ -60,7 +65,7 @@ Row measure(int cells, bool hierarchy, bool clusters, double share, double max_s
   row.hierarchy = hierarchy;
   row.clusters = clusters;
   row.share = share;
-  const v1::Scene proto = bench::furnished_office(cells);
+  const v1::Scene proto = bench::furnished_office(cells, mesh_segments);
   auto scene = api::to_engine_scene(proto);
   if (!scene.ok()) {
     std::cerr << scene.status() << "\n";
@@ -200,6 +205,8 @@ int run(int argc, char** argv) {
     } else if (a == "--only-clusters") {
       with_clusters = true;
       without_clusters = false;
+    } else if (a == "--mesh-segments") {
+      mesh_segments = std::atoi(next().c_str());
     } else if (a == "--max-link-candidates") {
       max_link_candidates = std::atoi(next().c_str());
     } else if (a == "--cluster-shares") {
@@ -210,13 +217,13 @@ int run(int argc, char** argv) {
       const int k = std::atoi(next().c_str());
       const std::string file = next();
       std::ofstream out(file);
-      out << api::scene_to_json(bench::furnished_office(k)) << "\n";
+      out << api::scene_to_json(bench::furnished_office(k, mesh_segments)) << "\n";
       return out ? 0 : 1;
     } else {
       std::cerr << "usage: luxbound-bench-scaling [--sizes K,K,...] [--max-seconds S] "
                    "[--threads N] [--compare-up-to K] [--clusters | --only-clusters] "
-                   "[--cluster-shares S,S,...] [--max-link-candidates N] [--out DIR] "
-                   "[--write-scene K FILE]\n";
+                   "[--cluster-shares S,S,...] [--max-link-candidates N] [--mesh-segments S] "
+                   "[--out DIR] [--write-scene K FILE]\n";
       return 2;
     }
   }

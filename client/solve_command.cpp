@@ -62,6 +62,10 @@ CLI::App* add_solve_subcommand(CLI::App& app, SolveCommandOptions& options) {
       ->type_name("N")
       ->check(positive_number())
       ->capture_default_str();
+  solve->add_flag("--no-clusters", options.no_clusters,
+                  "link each receiver to every source polygon instead of to clusters of distant "
+                  "ones (the solver before cluster linking, for comparisons; the ranges are "
+                  "guaranteed either way)");
   solve
       ->add_option("--out", options.out_path,
                    "write the result (JSON of luxbound.v1.SolveResult, proto field names) to FILE")
@@ -112,6 +116,7 @@ int run_solve_command(const SolveCommandOptions& options, std::ostream& out, std
 
   SolveOptions solve_options;
   solve_options.threads = options.threads;
+  solve_options.cluster_linking = !options.no_clusters;
   int round = 0;
   solve_options.on_progress = [&](const Progress& p) {
     err << absl::StrFormat(

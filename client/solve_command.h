@@ -23,6 +23,7 @@ struct SolveCommandOptions {
   TargetOptions targets;        // targets and budget
   // SolveOptions.threads: oneTBB threads for the solve; by default the machine's cores.
   int threads = std::max(1u, std::thread::hardware_concurrency());
+  bool no_clusters = false;  // SolveOptions.cluster_linking off: for side-by-side comparisons
   std::string out_path;  // if set: write the luxbound.v1.SolveResult JSON there
 };
 

@@ -104,6 +104,22 @@ TEST(LuxboundSolve, SolvesTheCornellReferenceScene) {
   EXPECT_THAT(run.out, Not(HasSubstr("EN 12464-1")));  // the scene names no requirements
 }
 
+// --no-clusters links sources one by one: other links (the engine's tests check both ways'
+// ranges against references).
+TEST(LuxboundSolve, NoClustersLinksSourcesOneByOne) {
+  const RunResult with = run_luxbound({"solve", kCornell, "--max-elements", "2000"});
+  const RunResult without =
+      run_luxbound({"solve", kCornell, "--max-elements", "2000", "--no-clusters"});
+  ASSERT_EQ(with.exit_code, 0) << with.err;
+  ASSERT_EQ(without.exit_code, 0) << without.err;
+  auto links = [](const std::string& out) {
+    const size_t end = out.find(" links,");
+    return out.substr(out.rfind(' ', end - 1) + 1, end - out.rfind(' ', end - 1) - 1);
+  };
+  EXPECT_NE(links(with.out), links(without.out));
+  EXPECT_THAT(without.out, HasSubstr("ranges are guaranteed"));
+}
+
 TEST(LuxboundSolve, SaysWhichBudgetEndedTheSolve) {
   const RunResult links = run_luxbound({"solve", kCornell, "--max-links", "20000"});
   ASSERT_EQ(links.exit_code, 0) << links.err;
@@ -227,7 +243,8 @@ TEST(LuxboundSolve, HelpDescribesTheFlags) {
   EXPECT_EQ(run.exit_code, 0);
   for (const char* flag :
        {"--target-width-lux", "--target-relative", "--criterion", "--threads", "--max-seconds",
-        "--max-elements", "--max-links", "--max-memory-mib", "--out", "--demo", "--dump-scene"}) {
+        "--max-elements", "--max-links", "--max-memory-mib", "--out", "--demo", "--dump-scene",
+        "--no-clusters"}) {
     EXPECT_THAT(run.out, HasSubstr(flag));
   }
   EXPECT_THAT(run.out, HasSubstr("the same for any count"));

@@ -108,7 +108,7 @@ TEST(SolverLinking, AReceiverCutOffMidwayKeepsItsLinksAndAValidRange) {
   // A 2 x 2 m luminous ceiling of 33 x 33 tiles (B = e exactly: they reflect nothing) 1 m above
   // a point facing it: E = e F = e 0.5541264240 (MATH.md 1). The tiles see nothing of each
   // other, so the only links are the point's 1089; the link budget stops them after the first
-  // batch of 1024.
+  // batch of 1024. (Polygon links: with clusters the point would link a few clusters instead.)
   const double e = 1000, exact = e * 0.5541264240;
   Scene scene;
   Surface ceiling;
@@ -126,7 +126,9 @@ TEST(SolverLinking, AReceiverCutOffMidwayKeepsItsLinksAndAValidRange) {
   scene.points = {{"below", {0, 0, 0}, {0, 0, 1}}};
   Targets t;
   t.budget.max_links = 1050;
-  auto r = solve(scene, t);
+  SolveOptions polygon_links;
+  polygon_links.cluster_linking = false;
+  auto r = solve(scene, t, polygon_links);
   ASSERT_TRUE(r.ok()) << r.status();
   EXPECT_EQ(r->stats.stop_reason, StopReason::kMaxLinks);
   EXPECT_EQ(r->stats.links, 1024);

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -115,11 +116,14 @@ struct SolveOptions {
   // Link each receiver to clusters of sources where their transfer bound is small, instead of
   // to every source polygon (issue 14, server/engine/README.md "Clusters"): a cluster link
   // gathers [0, its bound] times its members' radiosity ceiling, and refinement opens it where
-  // it matters. Off by default; turns the residual scheme off (it does not see such links).
-  bool cluster_linking = false;
+  // it matters. Not with the residual scheme (it does not see such links).
+  bool cluster_linking = true;
   // With cluster_linking: the form factor each receiver may leave in cluster links at first
-  // (their bounds' sum), and the share of an opened cluster link's bound its walk may leave.
-  double cluster_initial_share = 0.02;
+  // (their bounds' sum; by default only clusters without a bound, whose boxes touch the
+  // receiver's, are opened at first: against a share of 1 on bench/scaling.cpp's offices, the
+  // same widths after 60 s and the first answer 7 to 15 times sooner), and the share of an
+  // opened cluster link's bound its walk may leave.
+  double cluster_initial_share = std::numeric_limits<double>::infinity();
   double cluster_opened_share = 0.25;
   // A link whose shaft may meet more than this many occluders (boxes the occluder hierarchy
   // cannot separate from it) is not resolved when made: its range is [0, the unoccluded upper

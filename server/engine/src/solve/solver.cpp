@@ -548,7 +548,8 @@ absl::Status Solver::link_initial() {
     if (el[r].is_source) sources.push_back(r);
     if (el[r].is_source || wanted_surface_[el[r].surface]) receivers.push_back(r);
   }
-  if (options_.cluster_linking && !sources.empty()) {
+  // The residual scheme does not see cluster links (MATH.md 6 has no cluster terms yet).
+  if (options_.cluster_linking && targets_.scheme != Scheme::kResidual && !sources.empty()) {
     std::vector<const ConvexPolygon*> polygons;
     for (int s : sources) polygons.push_back(&el[s].poly);
     clusters_ = std::make_unique<ClusterTree>(polygons);
