@@ -50,7 +50,7 @@ demo: deps build
 # Benchmarks run from their own Release (-O3) tree: the default tree is RelWithDebInfo.
 # The speed-against-error sweep takes about 10 minutes (up to 30 s per solve), the time to a
 # guaranteed 10% on the demo about 5 more (up to 120 s per criterion), the scaling benchmark on
-# furnished offices about 10 more (up to 60 s per solve).
+# furnished offices about 16 more (up to 60 s per solve).
 bench: deps
 	cmake -S . -B $(BENCH_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BENCH_DIR) -j $(JOBS) --target luxbound-bench-formfactor luxbound-bench-bounds luxbound-bench-speed-vs-error luxbound-bench-scaling
@@ -60,7 +60,7 @@ bench: deps
 	  --budgets 1000,4000,16000,64000,256000
 	cmake --build $(BENCH_DIR) -j $(JOBS) --target luxbound
 	sh bench/time_to_target.sh $(BENCH_DIR)/bin/luxbound bench/results 0.1 120
-	$(BENCH_DIR)/bin/luxbound-bench-scaling --sizes 1,2,4,6,12,23 --max-seconds 60 \
+	$(BENCH_DIR)/bin/luxbound-bench-scaling --sizes 1,2,4,6,12,23 --meshed-sizes 23 --max-seconds 60 \
 	  --compare-up-to 6 --out bench/results
 
 # The load generator against a local luxbound-server (bench/README.md): 10, 50 and 200

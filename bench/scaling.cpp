@@ -2,15 +2,17 @@
 // size (bench/furnished_office.h), each solved in a child process of its own so that its peak
 // memory is its own. Reports the time to the first complete guaranteed answer (the end of the
 // initial linking and the first bound iterations), the work-plane widths when the budget ends,
-// links, shaft tests (box and polygon tests), peak memory and why the solve stopped; with
-// --compare, the same solve with every occluder tested per initial link (no hierarchy) beside
-// it, alternating, for the sizes where that finishes; with --clusters, cluster linking beside
-// it at each --cluster-shares (SolveOptions::cluster_initial_share; --only-clusters: no other
-// mode). --mesh-segments adds a meshed ball of S^2 - 2 S triangles to each desk cell.
+// links, shaft tests (box and polygon tests), peak memory and why the solve stopped. The solver
+// runs with its defaults (cluster linking, deferred visibility), at each --cluster-shares
+// (SolveOptions::cluster_initial_share) and with --max-link-candidates; with
+// --compare-up-to K, sizes up to K also run the solvers before them, alternating: the occluder
+// BVH alone (no clusters, every link resolved when made) and every occluder tested per initial
+// link. Sizes in --meshed-sizes also run with a meshed ball of S^2 - 2 S triangles in each desk
+// cell (S = --mesh-segments, default 14; --write-scene after --meshed-sizes writes that scene).
 //
 //   luxbound-bench-scaling [--sizes 1,2,4,6] [--max-seconds S] [--threads N]
-//                          [--compare-up-to K] [--clusters | --only-clusters]
-//                          [--cluster-shares S,S,...] [--max-link-candidates N]
+//                          [--compare-up-to K] [--cluster-shares S,S,...]
+//                          [--max-link-candidates N] [--meshed-sizes K,...]
 //                          [--mesh-segments S] [--out DIR] [--write-scene K FILE]
 //
 // Writes DIR/scaling.md (default bench/results), DIR/scaling.dat and DIR/scaling.gp (the worst
@@ -24,6 +26,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -41,11 +44,15 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// The solver as it is, or as it was before clusters and deferred visibility (the occluder BVH
+// alone, session 7), or before the BVH (every occluder per initial link).
+enum class Mode { kDefault, kBvhOnly, kEveryOccluder };
+
 struct Row {
   int cells = 0;
-  bool hierarchy = true;
-  bool clusters = false;  // SolveOptions::cluster_linking
-  double share = 0;       // SolveOptions::cluster_initial_share, with clusters
+  Mode mode = Mode::kDefault;
+  double share = 0;  // SolveOptions::cluster_initial_share, in the default mode
+  int mesh_segments = 0;  // bench::furnished_office's meshed objects
   int64_t polygons = 0, grid_points = 0;
   double first_answer_s = 0, total_s = 0, worst = 0, median = 0;
   int64_t first_links = 0;  // links when the first answer came
@@ -56,15 +63,14 @@ struct Row {
 
 // One solve, in this process: what the row needs.
 int max_link_candidates = SolveOptions{}.max_link_candidates;  // every mode
-int mesh_segments = 0;  // bench::furnished_office's meshed objects
 
-Row measure(int cells, bool hierarchy, bool clusters, double share, double max_seconds,
+Row measure(int cells, Mode mode, double share, int mesh_segments, double max_seconds,
             int threads) {
   Row row;
   row.cells = cells;
-  row.hierarchy = hierarchy;
-  row.clusters = clusters;
+  row.mode = mode;
   row.share = share;
+  row.mesh_segments = mesh_segments;
   const v1::Scene proto = bench::furnished_office(cells, mesh_segments);
   auto scene = api::to_engine_scene(proto);
   if (!scene.ok()) {
@@ -75,12 +81,19 @@ Row measure(int cells, bool hierarchy, bool clusters, double share, double max_s
   Targets targets;
   targets.max_relative_width = 0.1;
   targets.budget.max_seconds = max_seconds;
+  // Time and memory (the default 4 GiB) decide, not the link and element counts.
+  targets.budget.max_links = 50'000'000;
+  targets.budget.max_elements = 10'000'000;
   SolveOptions options;
   options.threads = threads;
-  options.test_every_occluder = !hierarchy;
-  options.cluster_linking = clusters;
-  if (clusters) options.cluster_initial_share = share;
-  options.max_link_candidates = max_link_candidates;
+  if (mode == Mode::kDefault) {
+    options.cluster_initial_share = share;
+    options.max_link_candidates = max_link_candidates;
+  } else {
+    options.cluster_linking = false;
+    options.max_link_candidates = -1;
+    options.test_every_occluder = mode == Mode::kEveryOccluder;
+  }
   const auto start = Clock::now();
   options.on_progress = [&](const Progress& p) {
     const double t = std::chrono::duration<double>(Clock::now() - start).count();
@@ -115,14 +128,14 @@ Row measure(int cells, bool hierarchy, bool clusters, double share, double max_s
 }
 
 // measure() in a child process (its own peak memory), the row back through a pipe.
-Row measure_in_child(int cells, bool hierarchy, bool clusters, double share, double max_seconds,
+Row measure_in_child(int cells, Mode mode, double share, int mesh_segments, double max_seconds,
                      int threads) {
   int fd[2];
   if (pipe(fd) != 0) std::exit(1);
   const pid_t pid = fork();
   if (pid == 0) {
     close(fd[0]);
-    const Row r = measure(cells, hierarchy, clusters, share, max_seconds, threads);
+    const Row r = measure(cells, mode, share, mesh_segments, max_seconds, threads);
     std::ostringstream out;
     out.precision(17);
     out << r.polygons << ' ' << r.grid_points << ' ' << r.first_answer_s << ' ' << r.total_s << ' '
@@ -143,9 +156,9 @@ Row measure_in_child(int cells, bool hierarchy, bool clusters, double share, dou
   waitpid(pid, &status, 0);
   Row r;
   r.cells = cells;
-  r.hierarchy = hierarchy;
-  r.clusters = clusters;
+  r.mode = mode;
   r.share = share;
+  r.mesh_segments = mesh_segments;
   std::istringstream in(text);
   in >> r.polygons >> r.grid_points >> r.first_answer_s >> r.total_s >> r.worst >> r.median >>
       r.links >> r.shaft_tests >> r.peak_bytes >> r.first_links;
@@ -162,9 +175,12 @@ Row measure_in_child(int cells, bool hierarchy, bool clusters, double share, dou
 }
 
 std::string mode_name(const Row& r) {
-  if (!r.clusters) return r.hierarchy ? "BVH" : "every one";
+  if (r.mesh_segments > 0) return "clusters, meshed balls";
+  if (r.mode == Mode::kBvhOnly) return "BVH only";
+  if (r.mode == Mode::kEveryOccluder) return "every one";
+  if (r.share == SolveOptions{}.cluster_initial_share) return "clusters";
   char name[64];
-  std::snprintf(name, sizeof name, "BVH + clusters (share %g)", r.share);
+  std::snprintf(name, sizeof name, "clusters (share %g)", r.share);
   return name;
 }
 
@@ -180,8 +196,9 @@ int run(int argc, char** argv) {
   std::vector<int> sizes{1, 2, 4, 6};
   double max_seconds = 60;
   int threads = 2, compare_up_to = 0;
-  bool with_clusters = false, without_clusters = true;
   std::vector<double> shares{SolveOptions{}.cluster_initial_share};
+  std::vector<int> meshed_sizes;  // also solved with a meshed ball per cell
+  int mesh_segments = 14;  // 23 x 23 cells: 88 872 triangles, 99 987 polygons in all
   std::string out_dir = "bench/results";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -200,11 +217,8 @@ int run(int argc, char** argv) {
       threads = std::atoi(next().c_str());
     } else if (a == "--compare-up-to") {
       compare_up_to = std::atoi(next().c_str());
-    } else if (a == "--clusters") {
-      with_clusters = true;
-    } else if (a == "--only-clusters") {
-      with_clusters = true;
-      without_clusters = false;
+    } else if (a == "--meshed-sizes") {
+      meshed_sizes = parse_list<int>(next());
     } else if (a == "--mesh-segments") {
       mesh_segments = std::atoi(next().c_str());
     } else if (a == "--max-link-candidates") {
@@ -217,31 +231,35 @@ int run(int argc, char** argv) {
       const int k = std::atoi(next().c_str());
       const std::string file = next();
       std::ofstream out(file);
-      out << api::scene_to_json(bench::furnished_office(k, mesh_segments)) << "\n";
+      out << api::scene_to_json(bench::furnished_office(k, meshed_sizes.empty() ? 0 : mesh_segments))
+          << "\n";
       return out ? 0 : 1;
     } else {
       std::cerr << "usage: luxbound-bench-scaling [--sizes K,K,...] [--max-seconds S] "
-                   "[--threads N] [--compare-up-to K] [--clusters | --only-clusters] "
-                   "[--cluster-shares S,S,...] [--max-link-candidates N] [--mesh-segments S] "
-                   "[--out DIR] [--write-scene K FILE]\n";
+                   "[--threads N] [--compare-up-to K] "
+                   "[--cluster-shares S,S,...] [--max-link-candidates N] [--meshed-sizes K,...] "
+                   "[--mesh-segments S] [--out DIR] [--write-scene K FILE]\n";
       return 2;
     }
   }
   std::vector<Row> rows;
   for (int k : sizes) {
-    // Modes alternate per size: the BVH, with --clusters the BVH and cluster linking at each
-    // initial share, and up to --compare-up-to every occluder.
-    auto one = [&](bool hierarchy, bool clusters, double share) {
-      const Row r = measure_in_child(k, hierarchy, clusters, share, max_seconds, threads);
+    // Modes alternate per size: the solver at each initial share, and up to --compare-up-to
+    // the BVH alone and every occluder.
+    auto one = [&](Mode mode, double share, int mesh = 0) {
+      const Row r = measure_in_child(k, mode, share, mesh, max_seconds, threads);
       std::fprintf(stderr, "%dx%d %s: %lld polygons, first answer %.2f s, worst %.1f%%, %s\n", k, k,
                    mode_name(r).c_str(), static_cast<long long>(r.polygons), r.first_answer_s,
                    100 * r.worst, r.stop.c_str());
       rows.push_back(r);
     };
-    if (without_clusters) one(true, false, 0);
-    if (with_clusters)
-      for (double share : shares) one(true, true, share);
-    if (without_clusters && k <= compare_up_to) one(false, false, 0);
+    for (double share : shares) one(Mode::kDefault, share);
+    if (k <= compare_up_to) {
+      one(Mode::kBvhOnly, 0);
+      one(Mode::kEveryOccluder, 0);
+    }
+    if (std::count(meshed_sizes.begin(), meshed_sizes.end(), k))
+      one(Mode::kDefault, shares.front(), mesh_segments);
   }
   std::ostringstream md;
   md << "| cells | polygons | grid points | occluders | first answer s | links then | end s | "
@@ -261,6 +279,7 @@ int run(int argc, char** argv) {
     md << line;
   }
   std::cout << md.str();
+  std::filesystem::create_directories(out_dir);
   std::ofstream(out_dir + "/scaling.md") << md.str();
   // Worst work-plane relative width against time, one gnuplot block per solve.
   std::ofstream dat(out_dir + "/scaling.dat");
@@ -278,14 +297,11 @@ int run(int argc, char** argv) {
     for (const auto& [t, w] : r.series) dat << t << ' ' << w << '\n';
     dat << "\n\n";
     gp << (k ? ", \\\n     " : "") << "'scaling.dat' index " << k << " with linespoints "
-       << (r.clusters    ? "dt 3"
-           : r.hierarchy ? "dt 1"
-                         : "dt 2")
+       << (r.mode == Mode::kDefault   ? "dt 1"
+           : r.mode == Mode::kBvhOnly ? "dt 3"
+                                      : "dt 2")
        << " title '" << r.polygons << " polygons"
-       << (r.clusters    ? ", clusters"
-           : r.hierarchy ? ""
-                         : ", every occluder")
-       << "'";
+       << (r.mode == Mode::kDefault ? "" : ", " + mode_name(r)) << "'";
   }
   gp << "\n";
   dat.close();
