@@ -143,8 +143,9 @@ class Solver {
   // A link's candidate occluders from the BVH: its polygons in boxes the link's shaft may meet.
   // With SolveOptions::max_link_candidates, more of them than that (for a link that could still
   // be split) marks the link visibility_deferred and returns none.
-  std::vector<int> initial_candidates(const OccluderBvh& bvh, Link& l, bool point) const;
-  // Whether refinement could split `l` (neither side below the minimum size on both sides).
+  std::vector<int> gather_candidates(const OccluderBvh& bvh, Link& l, bool point) const;
+  // Whether refinement could split `l`: its source, or an element link's receiver, is at least
+  // the minimum element size.
   bool splittable(const Link& l, bool point) const;
   void compute_link(Link& l, const std::vector<int>& parent_candidates, bool point) const;
   void iterate_bounds(double tolerance);
@@ -423,7 +424,7 @@ bool Solver::splittable(const Link& l, bool point) const {
          (!point && el[l.receiver].poly.diameter >= min_size);
 }
 
-std::vector<int> Solver::initial_candidates(const OccluderBvh& bvh, Link& l, bool point) const {
+std::vector<int> Solver::gather_candidates(const OccluderBvh& bvh, Link& l, bool point) const {
   if (options_.test_every_occluder) return bvh.ids();
   std::vector<int> out;
   int64_t box_tests = 0;
@@ -496,7 +497,7 @@ bool Solver::open_cluster_links(const std::vector<std::pair<int, bool>>& chosen)
     const size_t count = std::min(kLinkBatch, batch.size() - first);
     parallel(count, [&](size_t k) {
       Link& l = batch[first + k];
-      compute_link(l, initial_candidates(*bvh_, l, batch_point[first + k]), batch_point[first + k]);
+      compute_link(l, gather_candidates(*bvh_, l, batch_point[first + k]), batch_point[first + k]);
     });
   }
   // Only now, with their replacements computed, do the opened links leave their lists.
@@ -612,7 +613,7 @@ absl::Status Solver::link_initial() {
       if ((linking_stop_ = spent_budget(static_cast<int64_t>(batch.size())))) continue;
       const auto t0 = Clock::now();
       parallel(batch.size(), [&](size_t i) {
-        compute_link(batch[i], initial_candidates(bvh, batch[i], point), point);
+        compute_link(batch[i], gather_candidates(bvh, batch[i], point), point);
       });
       if (!batch.empty()) {
         seconds_per_link_ = std::chrono::duration<double>(Clock::now() - t0).count() /
@@ -1196,7 +1197,7 @@ void Solver::apply_splits(const std::vector<Split>& splits) {
       Link l = sp.point || !sp.split_receiver ? Link::between(parent.receiver, child)
                                               : Link::between(child, parent.source);
       compute_link(l,
-                   parent.visibility_deferred ? initial_candidates(*bvh_, l, sp.point)
+                   parent.visibility_deferred ? gather_candidates(*bvh_, l, sp.point)
                                               : parent.candidates,
                    sp.point);
       children[i][k % 4] = std::move(l);
