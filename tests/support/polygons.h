@@ -28,4 +28,13 @@ inline Surface surface(std::string id, const std::vector<Vec3>& v, double rho, d
   return s;
 }
 
+// An element's vertices and then its centre (the vertices' mean): where tests check its range.
+inline std::vector<Vec3> vertices_and_centre(const std::vector<Vec3>& vertices) {
+  std::vector<Vec3> at = vertices;
+  Vec3 centre;
+  for (const Vec3& v : vertices) centre += v / vertices.size();
+  at.push_back(centre);
+  return at;
+}
+
 }  // namespace luxbound::testing

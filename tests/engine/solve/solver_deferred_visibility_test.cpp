@@ -113,11 +113,7 @@ TEST(SolverDeferredVisibility, ElementRangesHoldTheExactShadowedValues) {
     for (const ElementSolution& e : r.elements) {
       if (e.surface != 2) continue;
       ++floor_elements;
-      std::vector<Vec3> at(e.vertices.begin(), e.vertices.end());
-      Vec3 centre;
-      for (const Vec3& v : e.vertices) centre += v / e.vertices.size();
-      at.push_back(centre);
-      for (const Vec3& p : at) {
+      for (const Vec3& p : testing::vertices_and_centre(e.vertices)) {
         const double exact = testing::shadowed_irradiance(p, panel, room.slats, kExitance);
         ASSERT_LE(e.irradiance_lux.lower, exact + 1e-9) << "limit " << limit << " at " << p.x
                                                         << "," << p.y;
