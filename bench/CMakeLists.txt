@@ -21,7 +21,7 @@ target_compile_definitions(luxbound-bench-speed-vs-error PRIVATE
   LUXBOUND_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 # Scaling with the number of polygons on generated furnished offices (README.md).
-add_executable(luxbound-bench-scaling scaling.cpp furnished_office.cpp)
+add_executable(luxbound-bench-scaling scaling.cpp furnished_office.cpp scene_obj.cpp)
 target_link_libraries(luxbound-bench-scaling
   PRIVATE luxbound_api luxbound_engine luxbound_flags)
 

@@ -8,12 +8,14 @@
 // --compare-up-to K, sizes up to K also run the solvers before them, alternating: the occluder
 // BVH alone (no clusters, every link resolved when made) and every occluder tested per initial
 // link. Sizes in --meshed-sizes also run with a meshed ball of S^2 - 2 S triangles in each desk
-// cell (S = --mesh-segments, default 14; --write-scene after --meshed-sizes writes that scene).
+// cell (S = --mesh-segments, default 14; --write-scene after --meshed-sizes writes that scene,
+// --write-obj the same as OBJ + MTL, without its grid).
 //
 //   luxbound-bench-scaling [--sizes 1,2,4,6] [--max-seconds S] [--threads N]
 //                          [--compare-up-to K] [--cluster-shares S,S,...]
 //                          [--max-link-candidates N] [--meshed-sizes K,...]
 //                          [--mesh-segments S] [--out DIR] [--write-scene K FILE]
+//                          [--write-obj K FILE.obj]
 //
 // Writes DIR/scaling.md (default bench/results), DIR/scaling.dat and DIR/scaling.gp (the worst
 // work-plane relative width after each round against time) and, with gnuplot on PATH,
@@ -34,10 +36,11 @@
 #include <vector>
 
 #include "bench/furnished_office.h"
+#include "bench/scene_obj.h"
 #include "bench/stop_names.h"
 #include "luxbound/solve.h"
+#include "server/api/json_stream.h"
 #include "server/api/scene_conversion.h"
-#include "server/api/scene_json.h"
 
 namespace luxbound {
 namespace {
@@ -51,7 +54,7 @@ enum class Mode { kDefault, kBvhOnly, kEveryOccluder };
 struct Row {
   int cells = 0;
   Mode mode = Mode::kDefault;
-  double share = 0;  // SolveOptions::cluster_initial_share, in the default mode
+  double share = 0;       // SolveOptions::cluster_initial_share, in the default mode
   int mesh_segments = 0;  // bench::furnished_office's meshed objects
   int64_t polygons = 0, grid_points = 0;
   double first_answer_s = 0, total_s = 0, worst = 0, median = 0;
@@ -198,7 +201,7 @@ int run(int argc, char** argv) {
   int threads = 2, compare_up_to = 0;
   std::vector<double> shares{SolveOptions{}.cluster_initial_share};
   std::vector<int> meshed_sizes;  // also solved with a meshed ball per cell
-  int mesh_segments = 14;  // 23 x 23 cells: 88 872 triangles, 99 987 polygons in all
+  int mesh_segments = 14;         // 23 x 23 cells: 88 872 triangles, 99 987 polygons in all
   std::string out_dir = "bench/results";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -227,18 +230,19 @@ int run(int argc, char** argv) {
       shares = parse_list<double>(next());
     } else if (a == "--out") {
       out_dir = next();
-    } else if (a == "--write-scene") {
+    } else if (a == "--write-scene" || a == "--write-obj") {
       const int k = std::atoi(next().c_str());
       const std::string file = next();
+      const v1::Scene office = bench::furnished_office(k, meshed_sizes.empty() ? 0 : mesh_segments);
+      if (a == "--write-obj") return bench::write_scene_obj(office, file) ? 0 : 1;
       std::ofstream out(file);
-      out << api::scene_to_json(bench::furnished_office(k, meshed_sizes.empty() ? 0 : mesh_segments))
-          << "\n";
-      return out ? 0 : 1;
+      return api::write_message_json(office, out).ok() && out ? 0 : 1;
     } else {
       std::cerr << "usage: luxbound-bench-scaling [--sizes K,K,...] [--max-seconds S] "
                    "[--threads N] [--compare-up-to K] "
                    "[--cluster-shares S,S,...] [--max-link-candidates N] [--meshed-sizes K,...] "
-                   "[--mesh-segments S] [--out DIR] [--write-scene K FILE]\n";
+                   "[--mesh-segments S] [--out DIR] [--write-scene K FILE] "
+                   "[--write-obj K FILE.obj]\n";
       return 2;
     }
   }
@@ -272,10 +276,9 @@ int run(int argc, char** argv) {
                   "| %lld | %s |\n",
                   r.cells, r.cells, static_cast<long long>(r.polygons),
                   static_cast<long long>(r.grid_points), mode_name(r).c_str(), r.first_answer_s,
-                  static_cast<long long>(r.first_links), r.total_s,
-                  100 * r.worst, 100 * r.median, static_cast<long long>(r.links),
-                  static_cast<long long>(r.shaft_tests), static_cast<long long>(r.peak_bytes >> 20),
-                  r.stop.c_str());
+                  static_cast<long long>(r.first_links), r.total_s, 100 * r.worst, 100 * r.median,
+                  static_cast<long long>(r.links), static_cast<long long>(r.shaft_tests),
+                  static_cast<long long>(r.peak_bytes >> 20), r.stop.c_str());
     md << line;
   }
   std::cout << md.str();

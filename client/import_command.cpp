@@ -7,7 +7,7 @@
 #include "absl/strings/str_cat.h"
 #include "client/solve_command.h"
 #include "client/text_file.h"
-#include "server/api/scene_json.h"
+#include "server/api/json_stream.h"
 #include "server/api/text_escape.h"
 
 namespace luxbound::client {
@@ -76,15 +76,11 @@ int run_import_command(const ImportCommandOptions& options, std::ostream& out, s
   for (const std::string& warning : imported->warnings) {
     err << "luxbound: warning: " << api::escape_control_characters(warning) << "\n";
   }
-  const std::string json = api::scene_to_json(imported->scene);
-  if (json.empty()) {
-    err << "luxbound: cannot print the scene as JSON\n";
-    return kExitError;
-  }
-  if (options.out_path.empty()) {
-    out << json;
-  } else if (absl::Status s = write_text_file(options.out_path, json); !s.ok()) {
-    err << "luxbound: " << s.message() << "\n";
+  const absl::Status written = options.out_path.empty()
+                                   ? api::write_message_json(imported->scene, out)
+                                   : write_json_file(options.out_path, imported->scene);
+  if (!written.ok()) {
+    err << "luxbound: " << written.message() << "\n";
     return kExitError;
   }
   const ObjImportStats& stats = imported->stats;

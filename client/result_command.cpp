@@ -10,9 +10,9 @@
 #include "client/result_csv.h"
 #include "client/solve_summary.h"
 #include "luxbound/v1/service.grpc.pb.h"
+#include "server/api/json_stream.h"
 #include "server/api/result_from_proto.h"
 #include "server/api/scene_conversion.h"
-#include "server/api/scene_json.h"
 
 namespace luxbound::client {
 namespace {
@@ -124,12 +124,10 @@ int run_result_command(const ResultCommandOptions& options, std::ostream& out, s
     return connection.report(s, action, err);
   }
   if (options.format == ResultFormat::kJson) {
-    const std::string json = api::result_to_json(result);
-    if (json.empty()) {
-      err << "luxbound: cannot print the result as JSON\n";
+    if (absl::Status s = api::write_message_json(result, out); !s.ok()) {
+      err << "luxbound: " << s.message() << "\n";
       return kExitError;
     }
-    out << json;
     return kExitOk;
   }
   v1::Job job;

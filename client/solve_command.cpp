@@ -15,7 +15,6 @@
 #include "server/api/lighting_report.h"
 #include "server/api/result_conversion.h"
 #include "server/api/scene_conversion.h"
-#include "server/api/scene_json.h"
 
 namespace luxbound::client {
 namespace {
@@ -79,12 +78,7 @@ int run_solve_command(const SolveCommandOptions& options, std::ostream& out, std
   if (const int code = read_scene(options.scene, &scene, err); code != kExitOk) return code;
 
   if (!options.dump_scene_path.empty()) {
-    const std::string json = api::scene_to_json(scene);
-    if (json.empty()) {
-      err << "luxbound: cannot print the scene as JSON\n";
-      return kExitError;
-    }
-    if (absl::Status s = write_text_file(options.dump_scene_path, json); !s.ok()) {
+    if (absl::Status s = write_json_file(options.dump_scene_path, scene); !s.ok()) {
       err << "luxbound: " << s.message() << "\n";
       return kExitError;
     }
@@ -140,10 +134,7 @@ int run_solve_command(const SolveCommandOptions& options, std::ostream& out, std
                            proto_result);
   int exit_code = kExitOk;
   if (!options.out_path.empty()) {
-    const std::string json = api::result_to_json(proto_result);
-    absl::Status s = json.empty() ? absl::InternalError("cannot print the result as JSON")
-                                  : write_text_file(options.out_path, json);
-    if (!s.ok()) {
+    if (absl::Status s = write_json_file(options.out_path, proto_result); !s.ok()) {
       err << "luxbound: " << s.message() << "\n";
       exit_code = kExitError;
     }

@@ -4,6 +4,7 @@
 add_library(luxbound_api STATIC
   field_violation.cpp
   scene_json.cpp
+  json_stream.cpp
   json_shape.cpp
   scene_validation.cpp
   area_model_check.cpp

@@ -3,10 +3,13 @@
 #include <cerrno>
 #include <cstdio>
 #include <memory>
+#include <sstream>
+#include <utility>
 
 #include "absl/strings/str_cat.h"
 #include "google/protobuf/util/json_util.h"
 #include "server/api/json_shape.h"
+#include "server/api/json_stream.h"
 
 namespace luxbound::api {
 namespace {
@@ -21,13 +24,9 @@ struct FileCloser {
 
 // Pretty-printed, proto field names, every primitive field; empty if the printer fails.
 std::string message_to_json(const google::protobuf::Message& message) {
-  pbutil::JsonPrintOptions options;
-  options.add_whitespace = true;
-  options.always_print_primitive_fields = true;
-  options.preserve_proto_field_names = true;
-  std::string json;
-  if (!pbutil::MessageToJsonString(message, &json, options).ok()) return "";
-  return json;
+  std::ostringstream json;
+  if (!write_message_json(message, json).ok()) return "";
+  return std::move(json).str();
 }
 
 }  // namespace

@@ -12,6 +12,7 @@ function(luxbound_api_test name src)
 endfunction()
 
 luxbound_api_test(scene_json_test scene_json_test.cpp)
+luxbound_api_test(json_stream_test json_stream_test.cpp)
 luxbound_api_test(json_shape_test json_shape_test.cpp)
 luxbound_api_test(scene_validation_test scene_validation_test.cpp)
 luxbound_api_test(scene_conversion_test scene_conversion_test.cpp)

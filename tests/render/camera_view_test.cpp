@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <random>
 
 #include "render/render_test_scenes.h"
 #include "render/src/plane_frame.h"
@@ -11,8 +14,12 @@
 namespace luxbound::render {
 namespace {
 
+using testing::horizontal;
 using testing::panel_over_floor;
 using testing::panel_solution;
+using testing::quad_surface;
+using testing::small_office;
+using testing::solve_for_maps;
 
 ViewSpec looking_down() {
   ViewSpec v;
@@ -136,6 +143,56 @@ TEST(SampleCamera, PhotometricLuminairesShowTheirOpeningFromTheFront) {
   view = sample_camera(scene, panel_solution(), v);
   ASSERT_TRUE(view.ok()) << view.status();
   EXPECT_NE(view->kind[view->pixel(80, 60)], PixelKind::kEmitter);
+}
+
+// A sheet of two back-to-back polygons in one surface (a partition, a desk leg), lit from
+// above only: each side shows its own elements, so that from below the camera sees the dark
+// side, not a side without elements.
+TEST(SampleCamera, EachSideOfABackToBackSheetShowsItsOwnElements) {
+  Scene scene = panel_over_floor();
+  Surface sheet = quad_surface("sheet", horizontal(-1.5, -0.5, -1, 1, 0.5, true), 0.5, 0);
+  sheet.polygons.push_back(*make_convex_polygon(horizontal(-1.5, -0.5, -1, 1, 0.5, false)));
+  scene.surfaces.push_back(sheet);
+  const SolveResult sol = solve_for_maps(scene);
+  ViewSpec v = looking_down();
+  for (const double z : {0.1, 0.9}) {  // below the sheet looking up, then above looking down
+    v.position = {-1, 0, z};
+    v.look_at = {-1, 0, z < 0.5 ? 1.0 : 0.0};
+    auto view = sample_camera(scene, sol, v);
+    ASSERT_TRUE(view.ok()) << view.status();
+    const size_t p = view->pixel(80, 60);
+    ASSERT_EQ(view->kind[p], PixelKind::kValue) << "camera at z = " << z;
+    const ElementSolution& e = sol.elements[view->source[p]];
+    EXPECT_EQ(e.surface, 2);
+    const Vec3 n = cross(e.vertices[1] - e.vertices[0], e.vertices[2] - e.vertices[0]);
+    EXPECT_GT(n.z * (z - 0.5), 0) << "the element faces the camera";
+  }
+}
+
+// The solver lists elements root by root, which the lookup of their polygons uses as a hint;
+// any other order finds the same polygons (through the ray and the full search).
+TEST(SampleCamera, ElementOrderDoesNotChangeTheView) {
+  const Scene scene = small_office();
+  const SolveResult sol = solve_for_maps(scene);
+  SolveResult shuffled = sol;
+  std::vector<int> order(sol.elements.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), std::mt19937(7));
+  for (size_t i = 0; i < order.size(); ++i) shuffled.elements[i] = sol.elements[order[i]];
+  ViewSpec v = looking_down();
+  v.position = {0.5, 0.3, 2.6};
+  v.look_at = {4, 3, 0.5};
+  v.up = {0, 0, 1};
+  const auto a = sample_camera(scene, sol, v), b = sample_camera(scene, shuffled, v);
+  ASSERT_TRUE(a.ok() && b.ok());
+  int values = 0;
+  for (size_t p = 0; p < a->kind.size(); ++p) {
+    ASSERT_EQ(a->kind[p], b->kind[p]) << p;
+    if (a->kind[p] != PixelKind::kValue) continue;
+    ++values;
+    EXPECT_EQ(a->source[p], order[static_cast<size_t>(b->source[p])]) << p;
+  }
+  EXPECT_GT(values, 1000);
 }
 
 }  // namespace

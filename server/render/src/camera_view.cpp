@@ -19,35 +19,65 @@ Vec3 normalized(const Vec3& a) { return a / norm(a); }
 // The elements of one scene polygon, located in that polygon's plane.
 struct FacetElements {
   PlaneFrame frame;
+  std::vector<Vec2> outline;  // the polygon's, in `frame` (none for a luminaire)
+  double tolerance = 0;       // distance to its plane and outline that still counts as on it
   std::vector<int> elements;  // indices into SolveResult::elements
   std::vector<std::vector<Vec2>> polygons;
   std::optional<PolygonIndex> index;
 };
 
-// Which scene polygon an element refines: the one whose plane holds its centroid and whose
-// outline contains it, else the nearest plane.
-int facet_of(const ElementSolution& e, const Scene& scene, const std::vector<int>& first_facet,
-             const std::vector<FacetElements>& facets) {
-  Vec3 c;
-  for (const Vec3& v : e.vertices) c += v / static_cast<double>(e.vertices.size());
-  const Surface& s = scene.surfaces[e.surface];
-  int best = -1;
-  double best_height = 1e300;
-  for (size_t p = 0; p < s.polygons.size(); ++p) {
-    const int f = first_facet[e.surface] + static_cast<int>(p);
-    const double h = std::fabs(facets[f].frame.height(c));
-    const std::vector<Vec2> outline = to_plane(facets[f].frame, s.polygons[p].vertices);
-    if (h <= 1e-6 * s.polygons[p].diameter &&
-        convex_contains(outline, facets[f].frame.to_plane(c), 1e-6 * s.polygons[p].diameter)) {
-      return f;
+// Which scene polygon an element refines: the one that faces the same way and whose plane
+// and outline hold its centroid, else the nearest plane facing that way (else any).
+// Elements come out of the solver root by root and child by child, so the previous
+// element's polygon and the one after it are tried first, then the polygon a short ray
+// back along the element's normal hits, and only then every polygon of the surface (which
+// is what a 10^5-polygon surface cannot afford per element).
+class FacetFinder {
+ public:
+  FacetFinder(const Scene& scene, const PrimaryRays& rays, const std::vector<int>& first_facet,
+              const std::vector<FacetElements>& facets)
+      : scene_(scene), rays_(rays), first_facet_(first_facet), facets_(facets) {}
+
+  int find(const ElementSolution& e) {
+    Vec3 c;
+    for (const Vec3& v : e.vertices) c += v / static_cast<double>(e.vertices.size());
+    const Vec3 n = cross(e.vertices[1] - e.vertices[0], e.vertices[2] - e.vertices[0]);
+    const int first = first_facet_[e.surface];
+    const int count = static_cast<int>(scene_.surfaces[e.surface].polygons.size());
+    auto holds = [&](int f) {
+      if (f < first || f >= first + count) return false;
+      const FacetElements& fe = facets_[f];
+      return dot(fe.frame.n, n) > 0 && std::fabs(fe.frame.height(c)) <= fe.tolerance &&
+             convex_contains(fe.outline, fe.frame.to_plane(c), fe.tolerance);
+    };
+    if (holds(last_)) return last_;
+    if (holds(last_ + 1)) return ++last_;
+    const double size = norm(e.vertices[2] - e.vertices[0]);
+    const Vec3 unit = n / norm(n);
+    const PrimaryRays::Hit hit = rays_.closest_front_hit(c + unit * (1e-3 * size), -unit);
+    if (hit.facet >= 0 && holds(hit.facet)) return last_ = hit.facet;
+    int best = -1;
+    double best_height = 1e300;
+    for (int f = first; f < first + count; ++f) {
+      if (holds(f)) return last_ = f;
+      // Facing the other way counts as far: back-to-back polygons share a plane.
+      const bool same_way = dot(facets_[f].frame.n, n) > 0;
+      const double h = std::fabs(facets_[f].frame.height(c)) + (same_way ? 0 : 1e300);
+      if (h < best_height || best < 0) {
+        best_height = h;
+        best = f;
+      }
     }
-    if (h < best_height) {
-      best_height = h;
-      best = f;
-    }
+    return best;
   }
-  return best;
-}
+
+ private:
+  const Scene& scene_;
+  const PrimaryRays& rays_;
+  const std::vector<int>& first_facet_;
+  const std::vector<FacetElements>& facets_;
+  int last_ = -1;
+};
 
 }  // namespace
 
@@ -86,12 +116,15 @@ absl::StatusOr<SampledView> sample_camera(const Scene& scene, const SolveResult&
     }
     const ConvexPolygon& poly = scene.surfaces[id.surface].polygons[id.polygon];
     facets[f].frame = frame_facing(poly.vertices.front(), poly.normal);
+    facets[f].outline = to_plane(facets[f].frame, poly.vertices);
+    facets[f].tolerance = 1e-6 * poly.diameter;
     if (id.polygon == 0) first_facet[id.surface] = f;
   }
+  FacetFinder finder(scene, *rays, first_facet, facets);
   for (int i = 0; i < static_cast<int>(solution.elements.size()); ++i) {
     const ElementSolution& e = solution.elements[i];
     if (e.surface < 0 || e.surface >= static_cast<int>(scene.surfaces.size())) continue;
-    const int f = facet_of(e, scene, first_facet, facets);
+    const int f = finder.find(e);
     if (f < 0) continue;
     facets[f].elements.push_back(i);
     facets[f].polygons.push_back(to_plane(facets[f].frame, e.vertices));
