@@ -288,8 +288,12 @@ class Importer {
     if (!check.ok()) return check.status();
     result_.warnings = std::move(check->warnings);
     result_.stats.short_faces = check->short_faces;
-    if (absl::Status s = load(*text); !s.ok()) return s;
+    // Each stage frees what the next no longer needs: the file's text, then the reader's
+    // arrays, then each surface's faces as the scene takes them (a 10^6-face file).
+    if (absl::Status s = load(std::move(*text)); !s.ok()) return s;
     if (absl::Status s = collect_faces(); !s.ok()) return s;
+    attrib_ = {};
+    shapes_ = {};
     if (result_.stats.polygons == 0) {
       return invalid(result_.stats.faces_read == 0
                          ? "no faces to import"
@@ -310,8 +314,8 @@ class Importer {
     return absl::InvalidArgumentError(absl::StrCat(path_, ": ", why));
   }
 
-  absl::Status load(const std::string& text) {
-    std::istringstream stream(text);
+  absl::Status load(std::string text) {
+    std::istringstream stream(std::move(text));
     // MTL files are looked up beside the OBJ file, as other tools do.
     const std::filesystem::path dir = std::filesystem::path(path_).parent_path();
     CheckedMtlReader mtl_reader(dir.empty() ? "." : dir, path_);
@@ -472,7 +476,7 @@ class Importer {
     std::set<std::string> used;
     std::map<int, Optics> optics_of;
     for (size_t i = 0; i < drafts_.size(); ++i) {
-      const Draft& draft = drafts_[i];
+      Draft& draft = drafts_[i];
       if (draft.polygons.empty()) continue;  // every face was degenerate
       auto it = optics_of.find(draft.material);
       if (it == optics_of.end()) {
@@ -494,6 +498,7 @@ class Importer {
           v->set_z(p.z);
         }
       }
+      draft.polygons = {};
       if (it->second.exitance > 0) ++result_.stats.emitting_surfaces;
       if (draft.material < 0) {
         result_.warnings.push_back(absl::StrCat("surface \"", surface->id(),
