@@ -91,9 +91,9 @@ SANITIZE_LABELS_LEFT_OUT := -LE 'service|postgresql'
 endif
 # The bound-validity sweep under the sanitizers (the gcc tree runs LUXBOUND_SWEEP_PAIRS).
 SANITIZE_SWEEP_PAIRS ?= 10000
-# Left out under the sanitizers (fuzz/README.md): the reference cubature of one test (test
-# code) takes 0.6 s in the gcc tree and about 9 minutes here; the engine's form factor is in
-# the other tests of its file. The solver's tests for the residual scheme (their /residual
+# Left out under the sanitizers (fuzz/README.md): the reference cubatures of two tests (test
+# code) take 0.6 s each in the gcc tree and 0.5 to 9 minutes here; the engine's form factor
+# and moment are in the other tests of their files. The solver's tests for the residual scheme (their /residual
 # instances) take 10-20 times their gcc time here (the Cornell one over 5 minutes);
 # residual_scheme_test runs that scheme under the sanitizers instead. The cluster linking's
 # thread-count test (a minute here) repeats what its other tests run. The kill -9 fault run
@@ -101,7 +101,7 @@ SANITIZE_SWEEP_PAIRS ?= 10000
 # are several times longer, the same job is killed mid-solve more often than the server's
 # crash re-queue limit allows, and it ends FAILED as designed (seen in a CI trial), so the
 # test fails for the tree's speed, not for a fault; the gcc tree runs it.
-SANITIZE_EXCLUDE := _NOT_BUILT|PointFormFactor.MatchesCubatureAtRandomConfigurations|/residual|ClusterLinking.ResultsDoNotDependOnTheThreadCount|KillRestartFaults.NoAcknowledgedJobIsLostDuplicatedOrChanged$(SANITIZE_LEFT_OUT)
+SANITIZE_EXCLUDE := _NOT_BUILT|PointFormFactor.MatchesCubatureAtRandomConfigurations|PointMoment.MatchesCubatureAtRandomConfigurations|/residual|ClusterLinking.ResultsDoNotDependOnTheThreadCount|KillRestartFaults.NoAcknowledgedJobIsLostDuplicatedOrChanged$(SANITIZE_LEFT_OUT)
 # Tests at a time here: 3 were no faster than 2 on the shared machine (537 s against 513 s)
 # and slowed the timing-bound tests further.
 SANITIZE_JOBS ?= $(JOBS)
