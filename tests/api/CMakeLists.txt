@@ -4,6 +4,7 @@ function(luxbound_api_test name src)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE luxbound_api luxbound_proto luxbound_engine
                                         luxbound_flags GTest::gmock GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   # The shared reference scenes (../shared beside the clone, in CI too) and this tree's.
   target_compile_definitions(${name} PRIVATE LUXBOUND_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
                                              LUXBOUND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -12,11 +12,14 @@
 
 #include "server/api/demo_scene.h"
 #include "server/api/scene_json.h"
+#include "support/proto_values.h"
 
 namespace luxbound::api {
 namespace {
 
 namespace pb = google::protobuf;
+using testing::proto_range;
+using testing::proto_vec3;
 
 const std::string kCornell = LUXBOUND_SHARED_DIR "/scenes/cornell/scene.json";
 
@@ -40,22 +43,6 @@ void expect_same_json(const pb::Message& m) {
   }
 }
 
-v1::Vec3 vec(double x, double y, double z) {
-  v1::Vec3 v;
-  v.set_x(x);
-  v.set_y(y);
-  v.set_z(z);
-  return v;
-}
-
-v1::Range range(double lo, double hi, double estimate) {
-  v1::Range r;
-  r.set_lower(lo);
-  r.set_upper(hi);
-  r.set_estimate(estimate);
-  return r;
-}
-
 TEST(WriteMessageJson, SameBytesAsProtobufForTheDemoAndCornellScenes) {
   expect_same_json(demo_office_scene());
   const absl::StatusOr<v1::Scene> cornell = scene_from_file(kCornell);
@@ -70,7 +57,7 @@ TEST(WriteMessageJson, SameBytesForALongMeshBesidePolygons) {
   s->set_id("ball");
   s->set_reflectance(0.25);
   v1::Mesh* mesh = s->mutable_mesh();
-  for (int i = 0; i < 40; ++i) *mesh->add_vertices() = vec(i, 0.5 * i, i == 3 ? 0 : -1e-300);
+  for (int i = 0; i < 40; ++i) *mesh->add_vertices() = proto_vec3(i, 0.5 * i, i == 3 ? 0 : -1e-300);
   for (int i = 0; i + 2 < 40; ++i) {
     mesh->add_indices(static_cast<uint32_t>(i));
     mesh->add_indices(static_cast<uint32_t>(i + 1));
@@ -78,7 +65,7 @@ TEST(WriteMessageJson, SameBytesForALongMeshBesidePolygons) {
   }
   for (int p = 0; p < 9; ++p) {
     v1::Polygon* polygon = s->add_polygons();
-    for (int k = 0; k < 3 + p % 2; ++k) *polygon->add_vertices() = vec(p, k, 0);
+    for (int k = 0; k < 3 + p % 2; ++k) *polygon->add_vertices() = proto_vec3(p, k, 0);
   }
   s->add_polygons();  // an empty one: printed as {"vertices": []}
   scene.add_surfaces()->set_id("empty");
@@ -90,13 +77,13 @@ TEST(WriteMessageJson, SameBytesForAResultWithEveryKindOfOutput) {
   for (int i = 0; i < 12; ++i) {
     v1::PointResult* point = result.add_points();
     point->set_id("p" + std::to_string(i));
-    *point->mutable_illuminance_lux() = range(i, i + 0.5, i + 0.25);
+    *point->mutable_illuminance_lux() = proto_range(i, i + 0.5, i + 0.25);
     point->set_target_met(i % 3 == 0);
   }
   v1::GridResult* grid = result.add_grids();
   grid->set_id("work_plane");
-  for (int i = 0; i < 30; ++i) *grid->add_cells() = range(100 + i, 110 + i, 105 + i);
-  *grid->mutable_uniformity() = range(0.5, 0.7, 0.6);
+  for (int i = 0; i < 30; ++i) *grid->add_cells() = proto_range(100 + i, 110 + i, 105 + i);
+  *grid->mutable_uniformity() = proto_range(0.5, 0.7, 0.6);
   result.add_grids()->set_id("no cells");
   result.add_surfaces()->set_id("floor");
   result.mutable_stats()->set_shadow_rays(int64_t{1} << 40);

@@ -10,11 +10,14 @@
 #include <fstream>
 #include <string>
 
+#include "support/proto_values.h"
+
 namespace luxbound::api {
 namespace {
 
 using google::protobuf::util::MessageDifferencer;
 using ::testing::HasSubstr;
+using testing::proto_range;
 using ::testing::StartsWith;
 
 const std::string kCornell = LUXBOUND_SHARED_DIR "/scenes/cornell/scene.json";
@@ -120,31 +123,23 @@ TEST(SceneFromJson, AnArrayInPlaceOfAVertexIsReportedAtItsIndex) {
               HasSubstr("surfaces[0].polygons[0].vertices[1]"));
 }
 
-v1::Range range(double lower, double upper, double estimate) {
-  v1::Range r;
-  r.set_lower(lower);
-  r.set_upper(upper);
-  r.set_estimate(estimate);
-  return r;
-}
-
 TEST(ResultToJson, RoundTripsAndPrintsProtoNamesAndZeros) {
   v1::SolveResult result;
   v1::PointResult* point = result.add_points();
   point->set_id("desk");
-  *point->mutable_illuminance_lux() = range(512, 538.25, 525);
+  *point->mutable_illuminance_lux() = proto_range(512, 538.25, 525);
   point->set_target_met(true);
   point->set_guaranteed(true);
   v1::GridResult* grid = result.add_grids();
   grid->set_id("floor_grid");
-  *grid->add_cells() = range(0, 1e-3, 5e-4);
-  *grid->add_cells() = range(100, 110, 105);
-  *grid->mutable_e_min_lux() = range(0, 1e-3, 5e-4);
-  *grid->mutable_uniformity() = range(0, 1e-5, 0);
+  *grid->add_cells() = proto_range(0, 1e-3, 5e-4);
+  *grid->add_cells() = proto_range(100, 110, 105);
+  *grid->mutable_e_min_lux() = proto_range(0, 1e-3, 5e-4);
+  *grid->mutable_uniformity() = proto_range(0, 1e-5, 0);
   v1::SurfaceResult* surface = result.add_surfaces();
   surface->set_id("floor");
   surface->set_area_m2(0.3025);
-  *surface->mutable_e_avg_lux() = range(200, 230, 215);
+  *surface->mutable_e_avg_lux() = proto_range(200, 230, 215);
   result.mutable_stats()->set_elements(1234);
   result.mutable_stats()->set_seconds_total(1.5);
   result.set_all_targets_met(false);
