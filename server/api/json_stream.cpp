@@ -96,11 +96,11 @@ class JsonStreamer {
       // An empty message still prints its primitive fields; its own lines are indented
       // further, so its closing brace is the first one at this depth.
       size_t end = std::string::npos;
-      if (!f->is_repeated()) {
+      if (json.compare(begin, 2, f->is_repeated() ? "[]" : "{}") == 0) {
+        end = begin + 2;
+      } else if (!f->is_repeated()) {
         end = json.find("\n }", begin);
         if (end != std::string::npos) end += 3;
-      } else if (json.compare(begin, 2, "[]") == 0) {
-        end = begin + 2;
       }
       if (end == std::string::npos) return not_found(*f);
       places.push_back({begin, end, f});
