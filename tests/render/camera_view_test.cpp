@@ -169,8 +169,8 @@ TEST(SampleCamera, EachSideOfABackToBackSheetShowsItsOwnElements) {
   }
 }
 
-// The solver lists elements root by root, which the lookup of their polygons uses as a hint;
-// any other order finds the same polygons (through the ray and the full search).
+// The solver lists elements in the order it made them, which the lookup of their polygons
+// uses as a hint; any other order finds the same polygons (through the ray and the search).
 TEST(SampleCamera, ElementOrderDoesNotChangeTheView) {
   const Scene scene = small_office();
   const SolveResult sol = solve_for_maps(scene);

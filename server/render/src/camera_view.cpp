@@ -28,10 +28,11 @@ struct FacetElements {
 
 // Which scene polygon an element refines: the one that faces the same way and whose plane
 // and outline hold its centroid, else the nearest plane facing that way (else any).
-// Elements come out of the solver root by root and child by child, so the previous
-// element's polygon and the one after it are tried first, then the polygon a short ray
-// back along the element's normal hits, and only then every polygon of the surface (which
-// is what a 10^5-polygon surface cannot afford per element).
+// The solver lists leaves in the order it made them (unsplit polygons in order, the
+// children of a split together), so the previous element's polygon and the one after it
+// are tried first, then the polygon that a short ray back along the element's normal hits,
+// and only then every polygon of the surface (which a 10^5-polygon surface cannot afford
+// per element).
 class FacetFinder {
  public:
   FacetFinder(const Scene& scene, const PrimaryRays& rays, const std::vector<int>& first_facet,

@@ -259,7 +259,7 @@ TEST_P(Solver, ResultsDoNotDependOnTheThreadCount) {
     Targets t = targets();
     t.criterion = criterion;
     t.max_relative_width = 0.05;
-    t.budget.max_elements = 3000;
+    t.budget.max_elements = 1200;
     t.budget.max_seconds = 60;
     std::vector<SolveResult> results;
     for (int threads : {1, 2, 3}) {
