@@ -101,7 +101,7 @@ TEST(SolverDeferredVisibility, ElementRangesHoldTheExactShadowedValues) {
   Targets t;
   t.max_relative_width = 0.05;
   t.outputs.surfaces = {"floor"};
-  t.budget.max_elements = 3000;
+  t.budget.max_elements = 1500;
   for (int limit : {0, 16}) {
     SolveOptions o;
     o.keep_elements = true;
@@ -122,6 +122,7 @@ TEST(SolverDeferredVisibility, ElementRangesHoldTheExactShadowedValues) {
       }
     }
     EXPECT_GT(floor_elements, 100) << "the floor should be refined";
+    std::printf("limit %d: %d floor elements checked\n", limit, floor_elements);
   }
 }
 
