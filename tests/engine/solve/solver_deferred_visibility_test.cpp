@@ -38,8 +38,8 @@ SlatRoom slat_room(double rho) {
   for (int i = 0; i < 6; ++i) {
     for (int j = 0; j < 6; ++j) {
       const double x = -0.75 + 0.3 * i, y = -0.75 + 0.3 * j, h = 0.075;
-      const std::vector<Vec3> up{{x - h, y - h, 1}, {x + h, y - h, 1}, {x + h, y + h, 1},
-                                 {x - h, y + h, 1}};
+      const std::vector<Vec3> up{
+          {x - h, y - h, 1}, {x + h, y - h, 1}, {x + h, y + h, 1}, {x - h, y + h, 1}};
       slats.polygons.push_back(polygon(up));
       slats.polygons.push_back(polygon({up[3], up[2], up[1], up[0]}));
       room.slats.push_back(up);
@@ -48,7 +48,8 @@ SlatRoom slat_room(double rho) {
   Surface floor;
   floor.id = "floor";
   floor.reflectance = rho;
-  floor.polygons.push_back(polygon({{-1.5, -1.5, 0}, {1.5, -1.5, 0}, {1.5, 1.5, 0}, {-1.5, 1.5, 0}}));
+  floor.polygons.push_back(
+      polygon({{-1.5, -1.5, 0}, {1.5, -1.5, 0}, {1.5, 1.5, 0}, {-1.5, 1.5, 0}}));
   room.scene.surfaces = {panel, slats, floor};
   for (double x : {-1.2, -0.5, -0.05, 0.0, 0.33, 0.9}) {
     for (double y : {-0.7, 0.0, 0.41}) {
@@ -115,10 +116,10 @@ TEST(SolverDeferredVisibility, ElementRangesHoldTheExactShadowedValues) {
       ++floor_elements;
       for (const Vec3& p : testing::vertices_and_centre(e.vertices)) {
         const double exact = testing::shadowed_irradiance(p, panel, room.slats, kExitance);
-        ASSERT_LE(e.irradiance_lux.lower, exact + 1e-9) << "limit " << limit << " at " << p.x
-                                                        << "," << p.y;
-        ASSERT_GE(e.irradiance_lux.upper, exact - 1e-9) << "limit " << limit << " at " << p.x
-                                                        << "," << p.y;
+        ASSERT_LE(e.irradiance_lux.lower, exact + 1e-9)
+            << "limit " << limit << " at " << p.x << "," << p.y;
+        ASSERT_GE(e.irradiance_lux.upper, exact - 1e-9)
+            << "limit " << limit << " at " << p.x << "," << p.y;
       }
     }
     EXPECT_GT(floor_elements, 100) << "the floor should be refined";
